@@ -1,0 +1,36 @@
+#ifndef OMPL_PUSHR_APPS_PUSHR_COMMANDS_H
+#define OMPL_PUSHR_APPS_PUSHR_COMMANDS_H
+
+#include <string>
+#include <vector>
+
+namespace ompl_pushr::cli
+{
+    /** \brief Exit codes shared by every subcommand. */
+    enum ExitCode : int
+    {
+        kExitOk = 0,
+        kExitInputError = 1,     ///< bad file, bad value, unknown option
+        kExitUsage = 2,          ///< wrong command line
+        kExitNotSolved = 3,      ///< planning ended in timeout or infeasibility
+        kExitInternalError = 4,  ///< a bug: please report
+    };
+
+    /** \brief A subcommand: receives its arguments without the program and command names. */
+    using CommandFunction = int (*)(const std::vector<std::string> &arguments);
+
+    struct Command
+    {
+        const char *name;
+        const char *summary;
+        CommandFunction run;
+    };
+
+    /** \brief The registered subcommands, in the order `pushr --help` lists them. */
+    const std::vector<Command> &commands();
+
+    // One function per subcommand, each in its own <Name>Command.cpp.
+    int runValidate(const std::vector<std::string> &arguments);
+}  // namespace ompl_pushr::cli
+
+#endif

@@ -1,0 +1,60 @@
+#ifndef OMPL_PUSHR_SCENARIO_SCENARIO_H
+#define OMPL_PUSHR_SCENARIO_SCENARIO_H
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ompl_pushr/state_spaces/Pose2.h"
+#include "ompl_pushr/validity/Environment.h"
+
+namespace ompl_pushr
+{
+    /** \brief A block to rearrange. The yaw of each pose is the pushing direction there (format A/B):
+        the heading the pushing car has when it meets the block, and when it leaves it at the goal. */
+    struct Block
+    {
+        Pose2 start;
+        Pose2 goal;
+        double size{0.1};  ///< side of the square block, metres
+    };
+
+    /** \brief A robot of the team and where it starts. */
+    struct Robot
+    {
+        std::string name;  ///< "car1", "car2", ... as in the file
+        Pose2 start;
+    };
+
+    /** \brief Uniform start perturbation: each robot's start is moved by up to (dx, dy, dyaw). */
+    struct StartPerturbation
+    {
+        double dx{0.0};
+        double dy{0.0};
+        double dyaw{0.0};
+    };
+
+    /** \brief A PuSHR rearrangement problem, independent of the file format it came from. Values are
+        validated by the loaders: poses lie inside the bounds and yaws are normalised to [-pi, pi). */
+    struct Scenario
+    {
+        std::string name;        ///< file stem, e.g. "ex3"
+        std::string sourcePath;  ///< the file it was read from, for messages
+        WorkspaceBounds bounds;
+        std::vector<Robot> robots;
+        std::vector<Block> blocks;
+        std::vector<OrientedBox> boxObstacles;    ///< static obstacles (optional in the files)
+        std::vector<Circle> circleObstacles;      ///< static obstacles (optional in the files)
+        /** \brief Format A's manual assignment: for each robot, the blocks it pushes, in order. */
+        std::optional<std::vector<std::vector<int>>> givenAssignment;
+        /** \brief Grid cells per metre for ECBS-TA and time steps per second for CL-CBS (the original's
+            double use of one number, pushr-code.md §2). */
+        double scale{2.0};
+        StartPerturbation randomness;
+
+        std::size_t robotCount() const { return robots.size(); }
+        std::size_t blockCount() const { return blocks.size(); }
+    };
+}  // namespace ompl_pushr
+
+#endif

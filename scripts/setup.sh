@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian package ompl_pushr needs, then configures and builds it into build/.
+# Usage: scripts/setup.sh [--no-install] [extra cmake arguments...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+    build-essential cmake ninja-build pkg-config
+    libompl-dev libfcl-dev libccd-dev libeigen3-dev
+    libboost-dev libboost-program-options-dev
+    # Debian's omplConfig.cmake links these three but libompl-dev does not depend on them.
+    libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+    libyaml-cpp-dev nlohmann-json3-dev
+    libgtest-dev
+)
+
+if [[ "${1:-}" == "--no-install" ]]; then
+    shift
+else
+    sudo=""
+    if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+    echo "setup: installing ${#packages[@]} Debian packages" >&2
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
+cmake --build build --parallel "$jobs"
+echo "setup: built into build/ (try ./build/bin/pushr)" >&2

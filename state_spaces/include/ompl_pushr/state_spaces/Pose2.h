@@ -1,0 +1,47 @@
+#ifndef OMPL_PUSHR_STATE_SPACES_POSE2_H
+#define OMPL_PUSHR_STATE_SPACES_POSE2_H
+
+#include <cmath>
+
+namespace ompl_pushr
+{
+    /** \brief A planar pose (metres, radians; yaw counter-clockwise from +x). The reference point of a
+        car is its rear axle. */
+    struct Pose2
+    {
+        double x{0.0};
+        double y{0.0};
+        double yaw{0.0};
+    };
+
+    /** \brief Wraps an angle to [-pi, pi). Debian's OMPL 1.5.2 asserts SO(2) values in that half-open
+        interval, so +pi must become -pi before OMPL ever sees it. */
+    inline double normalizeAngle(double angle)
+    {
+        double wrapped = std::fmod(angle + M_PI, 2.0 * M_PI);
+        if (wrapped < 0.0)
+            wrapped += 2.0 * M_PI;
+        wrapped -= M_PI;
+        return wrapped >= M_PI ? -M_PI : wrapped;
+    }
+
+    /** \brief Signed smallest difference a - b of two angles, in [-pi, pi). */
+    inline double angleDifference(double a, double b)
+    {
+        return normalizeAngle(a - b);
+    }
+
+    /** \brief Euclidean distance between the reference points of two poses. */
+    inline double distanceXY(const Pose2 &a, const Pose2 &b)
+    {
+        return std::hypot(a.x - b.x, a.y - b.y);
+    }
+
+    /** \brief The pose moved by \e distance along its own heading (negative moves backwards). */
+    inline Pose2 offsetAlongHeading(const Pose2 &pose, double distance)
+    {
+        return {pose.x + distance * std::cos(pose.yaw), pose.y + distance * std::sin(pose.yaw), pose.yaw};
+    }
+}  // namespace ompl_pushr
+
+#endif
