@@ -2,5 +2,6 @@ ompl_pushr_add_library(plan
     INCLUDE_DIR ${OMPL_PUSHR_CORE_INCLUDE_DIR}
     SOURCES
         Trajectory.cpp
+        MultiRobotProblem.cpp
     DEPENDS
         ompl_pushr::validity)
