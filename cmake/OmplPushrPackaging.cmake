@@ -8,6 +8,14 @@ add_library(ompl_pushr INTERFACE)
 add_library(ompl_pushr::ompl_pushr ALIAS ompl_pushr)
 target_link_libraries(ompl_pushr INTERFACE ${_libraries})
 
+# Installed libraries find each other, and the installed pushr finds them, without LD_LIBRARY_PATH:
+# an executable's RUNPATH does not serve the dependencies of its libraries.
+file(RELATIVE_PATH _libdir_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(${_libraries} PROPERTIES INSTALL_RPATH "$ORIGIN")
+if(TARGET pushr)
+    set_target_properties(pushr PROPERTIES INSTALL_RPATH "$ORIGIN/${_libdir_from_bindir}")
+endif()
+
 install(TARGETS ${_libraries} ompl_pushr EXPORT ompl_pushrTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

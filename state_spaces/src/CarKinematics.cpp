@@ -2,6 +2,20 @@
 
 #include <limits>
 
+namespace
+{
+    /** sin(x) / x, accurate near 0 where the quotient would lose all digits. */
+    double sinc(double x)
+    {
+        if (std::fabs(x) < 1e-4)
+        {
+            const double x2 = x * x;
+            return 1.0 - x2 / 6.0 * (1.0 - x2 / 20.0);
+        }
+        return std::sin(x) / x;
+    }
+}  // namespace
+
 namespace ompl_pushr
 {
     double turningRadius(double wheelbase, double steering)
@@ -15,24 +29,19 @@ namespace ompl_pushr
         return std::atan(wheelbase / radius);
     }
 
+    Pose2 advanceAlongArc(const Pose2 &start, double curvature, double arcLength)
+    {
+        // The chord of an arc with turn angle w has length s * sinc(w / 2) and points along the mean
+        // heading; unlike (sin(yaw + w) - sin(yaw)) / curvature this has no cancellation as w -> 0.
+        const double turn = curvature * arcLength;
+        const double chord = arcLength * sinc(0.5 * turn);
+        const double chordHeading = start.yaw + 0.5 * turn;
+        return {start.x + chord * std::cos(chordHeading), start.y + chord * std::sin(chordHeading),
+                normalizeAngle(start.yaw + turn)};
+    }
+
     Pose2 integrateControl(const Pose2 &start, const CarControl &control, double duration, double wheelbase)
     {
-        const double distance = control.speed * duration;
-        const double curvature = std::tan(control.steering) / wheelbase;
-        const double turn = curvature * distance;
-        Pose2 end;
-        // Below this turn the arc formula loses precision; the second-order chord is exact to ~1e-16.
-        if (std::fabs(turn) < 1e-9)
-        {
-            end.x = start.x + distance * std::cos(start.yaw + 0.5 * turn);
-            end.y = start.y + distance * std::sin(start.yaw + 0.5 * turn);
-        }
-        else
-        {
-            end.x = start.x + (std::sin(start.yaw + turn) - std::sin(start.yaw)) / curvature;
-            end.y = start.y - (std::cos(start.yaw + turn) - std::cos(start.yaw)) / curvature;
-        }
-        end.yaw = normalizeAngle(start.yaw + turn);
-        return end;
+        return advanceAlongArc(start, std::tan(control.steering) / wheelbase, control.speed * duration);
     }
 }  // namespace ompl_pushr

@@ -2,8 +2,14 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 add_executable(pushr
     main.cpp
     CliSupport.cpp
-    ValidateCommand.cpp)
+    ValidateCommand.cpp
+    ClcbsCommand.cpp
+    PipelineSupport.cpp
+    PlanCommand.cpp
+    SimulateCommand.cpp
+    RunCommand.cpp)
 target_link_libraries(pushr PRIVATE ompl_pushr_io Boost::program_options)
+target_link_libraries(pushr PRIVATE ompl_pushr::pipeline)
 target_compile_definitions(pushr PRIVATE
     OMPL_PUSHR_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     OMPL_PUSHR_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_pushr")

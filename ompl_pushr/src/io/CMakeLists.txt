@@ -4,5 +4,13 @@ ompl_pushr_add_library(io
     SOURCES
         InputError.cpp
         AtomicFileWriter.cpp
+        ScenarioLoader.cpp
+        ScenarioJson.cpp
+        ScenarioSummary.cpp
+        PlanJson.cpp
+        PlanSvg.cpp
+        EcbsTaFormat.cpp
+        ClcbsInstanceFormat.cpp
+        MPCParametersYaml.cpp
     DEPENDS
-        ompl_pushr::plan yaml-cpp nlohmann_json::nlohmann_json)
+        ompl_pushr::plan ompl_pushr::assignment ompl_pushr::multirobot ompl_pushr::control yaml-cpp nlohmann_json::nlohmann_json)

@@ -3,5 +3,8 @@ ompl_pushr_add_library(plan
     SOURCES
         Trajectory.cpp
         MultiRobotProblem.cpp
+        PlanValidator.cpp
+        Plan.cpp
     DEPENDS
-        ompl_pushr::validity)
+        ompl_pushr::validity
+        fcl)

@@ -17,6 +17,7 @@ namespace ompl_pushr
         Pose2 start;
         Pose2 goal;
         double size{0.1};  ///< side of the square block, metres
+        std::string name;  ///< "task2" (format B) or "block3" (format A, numbered in car order)
     };
 
     /** \brief A robot of the team and where it starts. */
@@ -34,6 +35,28 @@ namespace ompl_pushr
         double dyaw{0.0};
     };
 
+    /** \brief The file format a scenario was read from (pushr-code.md §2). */
+    enum class ScenarioFormat
+    {
+        Unspecified,      ///< built in code
+        PerCarWaypoints,  ///< format A: carK: {start, waypoints}; gives an assignment
+        CarsAndTasks      ///< format B: carK: [x, y, yaw] and taskJ: [start, goal]
+    };
+
+    /** \brief "A (per-car waypoints)", "B (cars + tasks)" or "unspecified". */
+    inline const char *formatName(ScenarioFormat format)
+    {
+        switch (format)
+        {
+            case ScenarioFormat::PerCarWaypoints:
+                return "A (per-car waypoints)";
+            case ScenarioFormat::CarsAndTasks:
+                return "B (cars + tasks)";
+            default:
+                return "unspecified";
+        }
+    }
+
     /** \brief A PuSHR rearrangement problem, independent of the file format it came from. Values are
         validated by the loaders: poses lie inside the bounds and yaws are normalised to [-pi, pi). */
     struct Scenario
@@ -43,17 +66,29 @@ namespace ompl_pushr
         WorkspaceBounds bounds;
         std::vector<Robot> robots;
         std::vector<Block> blocks;
-        std::vector<OrientedBox> boxObstacles;    ///< static obstacles (optional in the files)
-        std::vector<Circle> circleObstacles;      ///< static obstacles (optional in the files)
+        std::vector<OrientedBox> boxObstacles;  ///< static obstacles (optional in the files)
+        std::vector<Circle> circleObstacles;    ///< static obstacles (optional in the files)
         /** \brief Format A's manual assignment: for each robot, the blocks it pushes, in order. */
         std::optional<std::vector<std::vector<int>>> givenAssignment;
         /** \brief Grid cells per metre for ECBS-TA and time steps per second for CL-CBS (the original's
             double use of one number, pushr-code.md §2). */
         double scale{2.0};
         StartPerturbation randomness;
+        ScenarioFormat format{ScenarioFormat::Unspecified};
 
         std::size_t robotCount() const { return robots.size(); }
         std::size_t blockCount() const { return blocks.size(); }
+
+        /** \brief The bounds and static obstacles, without the blocks (which move). Bounds policy and
+            margin keep Environment's defaults; callers that model the original set them. */
+        Environment staticEnvironment() const
+        {
+            Environment environment;
+            environment.bounds = bounds;
+            environment.boxObstacles = boxObstacles;
+            environment.circleObstacles = circleObstacles;
+            return environment;
+        }
     };
 }  // namespace ompl_pushr
 

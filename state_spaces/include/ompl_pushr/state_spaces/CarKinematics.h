@@ -29,6 +29,12 @@ namespace ompl_pushr
     /** \brief Steering angle that yields a turning radius: atan(wheelbase / radius). */
     double steeringForRadius(double wheelbase, double radius);
 
+    /** \brief Moves a pose exactly along a path of constant signed \e curvature (1/m, positive = left,
+        0 = straight) by the signed \e arcLength (metres, negative = reverse gear). Exact for every
+        curvature, including tiny ones (no cancellation near straight motion). The returned yaw is
+        normalised to [-pi, pi). */
+    Pose2 advanceAlongArc(const Pose2 &start, double curvature, double arcLength);
+
     /** \brief Integrates the rear-axle simple car exactly along its arc:
         x' = v cos(yaw), y' = v sin(yaw), yaw' = v tan(steering) / wheelbase, for \e duration seconds.
         The returned yaw is normalised to [-pi, pi). */

@@ -18,6 +18,9 @@ namespace ompl_pushr
         interval, so +pi must become -pi before OMPL ever sees it. */
     inline double normalizeAngle(double angle)
     {
+        // In-range values are returned bit-for-bit, so file values such as 1.5708 survive a round trip.
+        if (angle >= -M_PI && angle < M_PI)
+            return angle;
         double wrapped = std::fmod(angle + M_PI, 2.0 * M_PI);
         if (wrapped < 0.0)
             wrapped += 2.0 * M_PI;

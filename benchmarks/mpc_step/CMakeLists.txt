@@ -1,0 +1,2 @@
+add_executable(benchmark_mpc_step MpcStepBenchmark.cpp)
+target_link_libraries(benchmark_mpc_step PRIVATE ompl_pushr::control)

@@ -1,0 +1,155 @@
+// pushr clcbs: plans a CL-CBS benchmark instance with the original's car, re-checks the plan with
+// the independent validator and writes it in the original's output schema.
+#include <cmath>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include "CliSupport.h"
+#include "Commands.h"
+#include "ompl_pushr/io/ClcbsInstanceFormat.h"
+#include "ompl_pushr/io/InputError.h"
+#include "ompl_pushr/io/ScenarioJson.h"
+#include "ompl_pushr/multirobot/CLCBSSearch.h"
+#include "ompl_pushr/multirobot/PrioritizedSearch.h"
+#include "ompl_pushr/plan/PlanValidator.h"
+
+namespace po = boost::program_options;
+
+namespace ompl_pushr::cli
+{
+    namespace
+    {
+        nlohmann::json nullable(bool present, double value)
+        {
+            return present ? nlohmann::json(value) : nlohmann::json(nullptr);
+        }
+    }  // namespace
+
+    int runClcbs(const std::vector<std::string> &arguments)
+    {
+        po::options_description visible(
+            "usage: pushr clcbs INSTANCE.yaml -o SOLUTION.yaml [--time-limit S] [--batch K] [--planner clcbs|pp] "
+            "[--json]\n\n"
+            "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format) with the original's car, checks the plan "
+            "with the independent plan validator and writes it in the original's output schema (makespan and "
+            "flowtime in its units: steps * 2.118). Exit 0 solved and validated, 3 timeout or infeasible (no "
+            "output file), 4 if the plan fails validation (a planner bug)");
+        visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
+                                                          "solution file to write (only when solved)")(
+            "time-limit", po::value<double>()->default_value(60.0), "seconds of planning")(
+            "batch", po::value<unsigned>()->default_value(CLCBSParameters::originalBenchmark().batchSize),
+            "agents planned jointly per batch; later batches avoid earlier ones (0 = all at once)")(
+            "planner", po::value<std::string>()->default_value("clcbs"), "clcbs or pp (prioritized planning)")(
+            "json", "print one JSON object instead of the summary");
+        po::options_description all;
+        all.add(visible).add_options()("instance", po::value<std::string>()->required(), "instance file");
+
+        return runGuarded(
+            "clcbs", visible,
+            [&]
+            {
+                const po::variables_map values = parseArguments(arguments, all, {"instance"});
+                if (values.count("help") != 0)
+                {
+                    std::cout << visible << "\n";
+                    return static_cast<int>(kExitOk);
+                }
+                const std::string path = values["instance"].as<std::string>();
+                const std::string planner = values["planner"].as<std::string>();
+                const double timeLimit = values["time-limit"].as<double>();
+                const bool json = values.count("json") != 0;
+                if (planner != "clcbs" && planner != "pp")
+                    throw po::error("--planner must be clcbs or pp, not '" + planner + "'");
+                if (!(timeLimit > 0.0))
+                    throw po::error("--time-limit must be positive");
+
+                ClcbsInstance instance;
+                try
+                {
+                    instance = readClcbsInstance(path);
+                }
+                catch (const InputError &error)
+                {
+                    if (json)
+                        std::cout << nlohmann::json{{"command", "clcbs"},
+                                                    {"status", "input_error"},
+                                                    {"error", toJson(error)}}
+                                         .dump()
+                                  << "\n";
+                    throw;
+                }
+                CLCBSParameters parameters = instance.parameters;
+                parameters.batchSize = values["batch"].as<unsigned>();
+
+                const ompl::base::PlannerTerminationCondition ptc =
+                    ompl::base::timedPlannerTerminationCondition(timeLimit);
+                MultiRobotSolution solution = planner == "clcbs"
+                                                  ? CLCBSSearch(instance.problem, parameters).solve(ptc)
+                                                  : PrioritizedSearch(instance.problem, parameters).solve(ptc);
+
+                PlanValidationReport report;
+                if (solution.solved())
+                    report = validatePlan(instance.problem, solution.trajectories);
+                const bool accepted = solution.solved() && report.valid;
+                const ClcbsStatistics statistics = clcbsStatistics(instance, solution);
+
+                if (accepted && values.count("output") != 0)
+                    writeClcbsSolution(values["output"].as<std::string>(), instance, solution);
+
+                if (json)
+                {
+                    nlohmann::json out{
+                        {"command", "clcbs"},
+                        {"instance", path},
+                        {"planner", planner},
+                        {"batch", parameters.batchSize},
+                        {"agents", instance.problem.robotCount()},
+                        {"status", toString(solution.status)},
+                        {"message", solution.message},
+                        {"runtime_s", solution.runtime},
+                        {"makespan", nullable(solution.solved(), statistics.makespan)},
+                        {"flowtime", nullable(solution.solved(), statistics.flowtime)},
+                        {"cost", nullable(solution.solved(), statistics.cost)},
+                        {"makespan_s", nullable(solution.solved(), statistics.makespan / instance.problem.speed)},
+                        {"validated", accepted},
+                        {"high_level_expansions", solution.highLevelExpansions},
+                        {"low_level_expansions", solution.lowLevelExpansions},
+                        {"conflicts", solution.conflicts}};
+                    if (solution.solved())
+                    {
+                        out["violations"] = report.violations;
+                        out["violation_count"] = report.violationCount;
+                        out["min_robot_distance"] =
+                            nullable(std::isfinite(report.minRobotDistance), report.minRobotDistance);
+                    }
+                    std::cout << out.dump() << "\n";
+                }
+                else
+                {
+                    std::cout << path << ": " << toString(solution.status) << " by " << planner << " in "
+                              << solution.runtime << " s";
+                    if (!solution.message.empty())
+                        std::cout << " (" << solution.message << ")";
+                    std::cout << "\n";
+                    if (solution.solved())
+                        std::cout << "makespan " << statistics.makespan << ", flowtime " << statistics.flowtime
+                                  << ", cost " << statistics.cost << " (the original's units)\n"
+                                  << "validated: " << (report.valid ? "yes" : "NO") << "\n";
+                }
+
+                if (!solution.solved())
+                    return static_cast<int>(kExitNotSolved);
+                if (!report.valid)
+                {
+                    std::cerr << "pushr clcbs: error: the plan failed validation (" << report.violationCount
+                              << " violations; a planner bug, please report):\n";
+                    for (const auto &violation : report.violations)
+                        std::cerr << "  " << violation << "\n";
+                    return static_cast<int>(kExitInternalError);
+                }
+                return static_cast<int>(kExitOk);
+            });
+    }
+}  // namespace ompl_pushr::cli

@@ -1,0 +1,172 @@
+#include "PipelineSupport.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "ompl_pushr/io/InputError.h"
+
+namespace po = boost::program_options;
+
+namespace ompl_pushr::cli
+{
+    namespace
+    {
+        nlohmann::json finiteOrNull(double value)
+        {
+            return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+        }
+    }  // namespace
+
+    void addPlannerOptions(po::options_description &options)
+    {
+        options.add_options()("time-limit", po::value<double>()->default_value(PushrPlannerParameters{}.totalTimeLimit),
+                              "wall-clock limit of the planning, seconds")(
+            "assignment", po::value<std::string>()->default_value("ta"),
+            "ta: ECBS-TA assigns the blocks (PuSHR); given: the file's own assignment (format A), or block j "
+            "to robot j mod n (format B)");
+    }
+
+    PushrPlannerParameters plannerParameters(const po::variables_map &values)
+    {
+        PushrPlannerParameters parameters;
+        const double timeLimit = values["time-limit"].as<double>();
+        if (!(timeLimit > 0.0) || !std::isfinite(timeLimit))
+            throw po::invalid_option_value("--time-limit " + std::to_string(timeLimit) + " (must be positive)");
+        parameters.totalTimeLimit = timeLimit;
+        parameters.segmentTimeLimit = std::min(parameters.segmentTimeLimit, timeLimit);
+        const std::string assignment = values["assignment"].as<std::string>();
+        if (assignment != "ta" && assignment != "given")
+            throw po::invalid_option_value("--assignment " + assignment + " (must be ta or given)");
+        parameters.useGivenAssignment = assignment == "given";
+        return parameters;
+    }
+
+    std::string paperScenarioName(const std::string &scenarioName)
+    {
+        // The inferred correspondence of pushr-code.md §2.3 / data/scenarios/README.md.
+        static const std::vector<std::pair<std::string, std::string>> names = {
+            {"ex1", "S2.a"}, {"ex4", "S2.b"}, {"ex2", "S3.a"}, {"ex5", "S3.b"},
+            {"ex9", "S3.c"}, {"ex3", "S4.a"}, {"ex6", "S4.b"}, {"ex8", "S4.c"}};
+        for (const auto &[file, paper] : names)
+            if (file == scenarioName)
+                return paper;
+        return "";
+    }
+
+    std::string blockName(const Scenario &scenario, int block)
+    {
+        if (block < 0 || static_cast<std::size_t>(block) >= scenario.blockCount())
+            return "?";
+        const std::string &name = scenario.blocks[block].name;
+        return name.empty() ? "block" + std::to_string(block + 1) : name;
+    }
+
+    std::string describeAssignment(const Scenario &scenario, const Plan &plan, const std::string &indent)
+    {
+        std::ostringstream out;
+        for (std::size_t i = 0; i < scenario.robotCount(); ++i)
+        {
+            out << indent << scenario.robots[i].name << "  ";
+            const std::vector<int> none;
+            const std::vector<int> &blocks = i < plan.blocksOfRobot.size() ? plan.blocksOfRobot[i] : none;
+            if (blocks.empty())
+                out << "(idle)";
+            for (std::size_t k = 0; k < blocks.size(); ++k)
+                out << (k == 0 ? "" : ", then ") << blockName(scenario, blocks[k]);
+            out << "\n";
+        }
+        return out.str();
+    }
+
+    nlohmann::json assignmentJson(const Scenario &scenario, const Plan &plan)
+    {
+        nlohmann::json robots = nlohmann::json::array();
+        for (std::size_t i = 0; i < scenario.robotCount(); ++i)
+        {
+            nlohmann::json blocks = nlohmann::json::array();
+            if (i < plan.blocksOfRobot.size())
+                for (int block : plan.blocksOfRobot[i])
+                    blocks.push_back(blockName(scenario, block));
+            robots.push_back({{"name", scenario.robots[i].name}, {"blocks", blocks}});
+        }
+        return {{"source", plan.assignmentSource}, {"rounds", plan.rounds}, {"robots", robots}};
+    }
+
+    std::string planFailure(const Plan &plan)
+    {
+        if (!plan.solved())
+            return std::string("planning ") + toString(plan.status) + ": " + plan.message;
+        if (!plan.valid)
+            return "the plan fails validation: " +
+                   (plan.violations.empty() ? std::string("(no details)") : plan.violations.front());
+        return "";
+    }
+
+    nlohmann::json trialSummaryJson(const MonteCarloSummary &summary)
+    {
+        return {{"trials", summary.trials},
+                {"successes", summary.successes},
+                {"success_rate", summary.successRate},
+                {"makespan_mean_s", finiteOrNull(summary.makespanMean)},
+                {"makespan_std_s", finiteOrNull(summary.makespanStd)},
+                {"min_distance_mean_m", finiteOrNull(summary.minDistanceMean)},
+                {"min_distance_std_m", finiteOrNull(summary.minDistanceStd)},
+                {"collisions", summary.collisions},
+                {"timeouts", summary.timeouts},
+                {"worst_block_error_m", summary.worstBlockError},
+                {"runtime_s", summary.runtime}};
+    }
+
+    ExecutedTraces executedTraces(const TrialTrace &trace)
+    {
+        ExecutedTraces traces;
+        for (const auto &sample : trace.carPoses)
+        {
+            traces.robots.resize(std::max(traces.robots.size(), sample.size()));
+            for (std::size_t i = 0; i < sample.size(); ++i)
+                traces.robots[i].push_back(sample[i]);
+        }
+        for (const auto &sample : trace.blockPoses)
+        {
+            traces.blocks.resize(std::max(traces.blocks.size(), sample.size()));
+            for (std::size_t j = 0; j < sample.size(); ++j)
+                traces.blocks[j].push_back(sample[j]);
+        }
+        return traces;
+    }
+
+    std::unique_ptr<AtomicFileWriter> openOutput(const std::string &path, const std::string &option)
+    {
+        try
+        {
+            return std::make_unique<AtomicFileWriter>(path);
+        }
+        catch (const std::runtime_error &e)
+        {
+            throw InputError(path, option, "cannot be written");
+        }
+    }
+
+    TrialProgressCallback stderrProgress(const std::string &label)
+    {
+        const bool terminal = ::isatty(STDERR_FILENO) != 0;
+        return [label, terminal](std::size_t finished, std::size_t total)
+        {
+            if (terminal)
+            {
+                std::cerr << "\r" << label << ": trial " << finished << "/" << total << std::flush;
+                if (finished == total)
+                    std::cerr << "\n";
+            }
+            else if (finished == total || (total >= 10 && finished % (total / 10) == 0))
+                std::cerr << label << ": trial " << finished << "/" << total << "\n";
+        };
+    }
+}  // namespace ompl_pushr::cli

@@ -1,0 +1,99 @@
+#ifndef OMPL_PUSHR_ASSIGNMENT_ECBSTA_H
+#define OMPL_PUSHR_ASSIGNMENT_ECBSTA_H
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include <ompl/base/GenericParam.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/ClassForward.h>
+
+#include "ompl_pushr/assignment/TaskAssignmentProblem.h"
+
+namespace ompl_pushr
+{
+    OMPL_CLASS_FORWARD(ECBSTA);
+
+    /**
+       @anchor gECBSTA
+       @par Short description
+       Enhanced Conflict-Based Search with optimal Task Assignment: assigns tasks to robots and finds
+       their grid paths jointly, bounded-suboptimal in the sum of costs. It searches a forest whose
+       roots are assignments in order of their cost (from AssignmentEnumerator); below a root, CBS
+       splits on the first conflict between two robots' paths and replans one robot under the new
+       constraint. Both levels are focal searches with suboptimality w: the low level (A*_epsilon over
+       cell, time and visited waypoints, with exact shortest-path distances as heuristic) and the high
+       level expand, among the candidates within w of their level's lower bound, the one with the
+       fewest conflicts. The returned cost is at most w times the optimum over all assignments.
+
+       The lower bound B is min(smallest lower bound of an open node, cost of the next assignment not
+       yet opened). A new root is opened when no open node has a cost within w * B, i.e. when the
+       next assignment is what holds the bound down (the original's rule, with the bound kept exact).
+
+       Conflicts: vertex (two robots in one cell at one time), edge (two robots swap cells), and
+       PuSHR's block conflict (a robot in the cell of a block another robot has not collected yet).
+       A block conflict at time t is resolved either by keeping the intruder out of the cell at t, or
+       by making the owner collect the block before t.
+
+       Determinism and ties: assignments of equal cost come in AssignmentEnumerator's order (nearest
+       the identity robot k -> task k first); the first conflict is the earliest, vertex before block
+       before edge, lower robot indices first; the high-level focal list prefers fewer conflicts, then
+       lower cost, then the newer node; the low-level focal list fewer conflicts, then lower f, then
+       later time.
+
+       @par External documentation
+       W. Hönig, S. Kiesel, A. Tinka, J. W. Durham, N. Ayanian, Conflict-Based Search with Optimal Task
+       Assignment, AAMAS 2018.
+       M. Barer, G. Sharon, R. Stern, A. Felner, Suboptimal Variants of the Conflict-Based Search
+       Algorithm for the Multi-Agent Pathfinding Problem, SoCS 2014 (ECBS).
+       Z. Talia et al., PuSHR: A Multirobot System for Nonprehensile Rearrangement (the block conflict).
+    */
+    class ECBSTA
+    {
+    public:
+        /** \brief Takes the problem by value; the grid is shared, not copied. */
+        explicit ECBSTA(TaskAssignmentProblem problem);
+        ~ECBSTA();
+
+        ECBSTA(const ECBSTA &) = delete;
+        ECBSTA &operator=(const ECBSTA &) = delete;
+
+        const std::string &getName() const { return name_; }
+
+        const TaskAssignmentProblem &getProblem() const { return problem_; }
+
+        /** \brief Suboptimality bound w >= 1 of both search levels (default 1.3, PuSHR's value). */
+        void setSuboptimality(double w);
+        double getSuboptimality() const { return suboptimality_; }
+
+        /** \brief At most this many assignments (root nodes) are opened; 0 = no limit (default). With a
+            limit the reported lower bound still covers the assignments left unopened, so cost /
+            lowerBound may then exceed w. */
+        void setMaxAssignments(unsigned int maxAssignments) { maxAssignments_ = maxAssignments; }
+        unsigned int getMaxAssignments() const { return maxAssignments_; }
+
+        /** \brief The tunable parameters by name ("suboptimality", "max_assignments"), for OMPL-style
+            configuration and benchmark logs. */
+        ompl::base::ParamSet &params() { return params_; }
+        const ompl::base::ParamSet &params() const { return params_; }
+
+        /** \brief Runs the search until a solution is found, the problem is shown infeasible, or \e ptc
+            fires (checked at every high-level step and every 64 low-level expansions). Problems that
+            are infeasible in an obvious way (a cell outside the grid or blocked, a task nobody can
+            reach, two robots in one start cell, two tasks ending or starting in one cell) return
+            Infeasible at once. May be called again; each call starts afresh. */
+        TaskAssignmentSolution solve(const ompl::base::PlannerTerminationCondition &ptc);
+
+    private:
+        class Search;
+
+        std::string name_{"ECBS-TA"};
+        TaskAssignmentProblem problem_;
+        double suboptimality_{1.3};
+        unsigned int maxAssignments_{0};
+        ompl::base::ParamSet params_;
+    };
+}  // namespace ompl_pushr
+
+#endif

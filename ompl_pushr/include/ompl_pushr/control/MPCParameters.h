@@ -1,0 +1,147 @@
+#ifndef OMPL_PUSHR_CONTROL_MPC_PARAMETERS_H
+#define OMPL_PUSHR_CONTROL_MPC_PARAMETERS_H
+
+#include <optional>
+#include <string>
+
+#include "ompl_pushr/state_spaces/CarKinematics.h"
+#include "ompl_pushr/validity/Footprint.h"
+
+namespace ompl_pushr
+{
+    /** \brief What the cross-track term J_cte measures a rollout pose against. */
+    enum class CrossTrackModel
+    {
+        /** The lateral offset from the plan itself, at the plan sample nearest to each rollout pose: the
+            paper's J_cte(p_k, r_k) with a reference r_k per step (eq. 1). Exact on curves. */
+        Path,
+        /** The lateral offset from the line through the single reference point with its heading, as the
+            original code (pushr-code.md §5.5). On an arc this line departs from the plan by up to
+            R (1 - cos(d_thr / R)), about 0.19 m for the free profile. */
+        ReferenceLine
+    };
+
+    /** \brief "path" or "reference_line". */
+    const char *toString(CrossTrackModel model);
+
+    /** \brief An unusable parameter value: the member's YAML key (see io/MPCParametersYaml.h), what is
+        wrong and the value. */
+    struct MPCParameterProblem
+    {
+        std::string key;
+        std::string problem;
+        std::string value;
+    };
+
+    /** \brief The one explicit parameter set of TrackingMPC. The defaults are the paper's (Sec. IV-F, V)
+        and the original code's where the paper is silent (pushr-code.md §5.1), with the deliberate
+        departures documented on each member. Loaded from YAML by io/MPCParametersYaml.h
+        (data/config/mpc.yaml is the bundled copy of these defaults). */
+    struct MPCParameters
+    {
+        /** \name Car */
+        ///@{
+        /** \brief Rear axle to front axle, metres; the model the rollouts integrate (CarKinematics.h). */
+        double wheelbase{kMushrWheelbase};
+        /** \brief v: speed of every moving rollout, m/s. The plans are made at this speed, so the MPC
+            cannot catch up a delay, only wait when ahead (as the original). */
+        double speed{kPaperSpeedLimit};
+        ///@}
+
+        /** \name Control library (ControlLibrary.h) */
+        ///@{
+        /** \brief K: sequences in each library, the stop sequence included (29 moving + 1 stop, as the
+            original). */
+        unsigned rolloutCount{30};
+        /** \brief N: steps of one rollout. */
+        unsigned horizonSteps{12};
+        /** \brief dt: seconds per rollout step. N dt v = 0.6 m = d_thr, as the original's time horizon
+            d_thr / v split into N steps. */
+        double stepDuration{0.125};
+        /** \brief Steering values of the mother set, evenly spread over [-limit, limit]; odd, so that
+            straight is one of them. */
+        unsigned steeringLevels{9};
+        /** \brief Constant-steering blocks per sequence (the original's branching factor 3: 3 x 4 steps). */
+        unsigned steeringBlocks{3};
+        /** \brief Steering limit while not pushing, rad. 0.38 is the original MPC's range: it leaves
+            0.066 rad of authority beyond the plans' 0.314 to correct errors on the tightest arcs, and the
+            MuSHR servo reaches it (pushr-code.md §6.2). */
+        double freeSteeringLimit{0.38};
+        /** \brief Steering limit while pushing, rad. It must leave authority above the plans' push curvature
+            (the paper's stable-pushing limit 0.17 rad, which CL-CBS uses at full lock on every push arc) and
+            stay below the physical stable-pushing limit of the real contact (StablePushing; 0.252 rad in the
+            Simulator's default contact, about 0.37 rad for the paper's measured mu ~ 0.6). With 0.17 itself
+            a robot that drifts to the outside of a push arc can never return: on the shared scenarios the
+            blocks then end up to 0.10 m off (ex2: 86 % success against 100 % with 0.20; see
+            TrackingMPCTest.SteeringAuthorityBeyondThePlanLetsAPushArcBeReachedFromInside). 0.20 rad leaves
+            0.03 rad of authority and 0.05 rad of margin to the simulated limit for actuation offsets. */
+        double pushSteeringLimit{0.20};
+        ///@}
+
+        /** \name Reference */
+        ///@{
+        /** \brief d_thr: how far ahead of the progress point the reference point lies, metres (along the
+            plan; clipped at gear changes and at the goal). The plan up to it is what the rollouts are
+            scored against. */
+        double lookAheadDistance{0.6};
+        /** \brief Arc length searched ahead of the current progress point for the next one, metres. */
+        double progressWindow{1.0};
+        /** \brief Spacing of the samples the plan is resampled into, metres. */
+        double sampleSpacing{0.02};
+        /** \brief What J_cte measures against. */
+        CrossTrackModel crossTrackModel{CrossTrackModel::Path};
+        ///@}
+
+        /** \name Cost (paper eq. 1-3) */
+        ///@{
+        /** \brief a_cte: weight of the cross-track error (sum over steps of |lateral offset|, metres). */
+        double crossTrackWeight{200.0};
+        /** \brief a_time: weight of the timing error (sum over steps of squared metres of progress
+            ahead of or behind the plan's schedule). */
+        double timingWeight{20.0};
+        /** \brief a_col: weight of the proximity to the other robots. */
+        double collisionWeight{15.0};
+        /** \brief Proximity cost of one other robot at distance d at one step: 2 - d / collisionScale while
+            d <= collisionCutoff, else 0 (the original's form, pushr-code.md §5.5; the paper's eq. 3 writes
+            the hinge max(d_thr - d, 0)). Metres. */
+        double collisionScale{0.5};
+        /** \brief Distance beyond which another robot costs nothing, metres. */
+        double collisionCutoff{0.75};
+        /** \brief How many seconds behind its schedule the robot aims to be, s. The original's timing term
+            v (t_r + 1.5 - j dt - t_now) amounts to 1.5 s (its horizon) of deliberate lag, which makes an
+            on-schedule robot pause (pushr-code.md §5.5); 0 tracks the schedule itself. */
+        double timingOffset{0.0};
+        ///@}
+
+        /** \name Termination and gears */
+        ///@{
+        /** \brief The robot has finished once it is this close to the final pose (or has passed it), metres. */
+        double goalTolerance{0.02};
+        /** \brief The gear changes at a cusp of the plan once the robot is this close to it (or has passed
+            it), metres (the original: 0.07 m). */
+        double gearSwitchTolerance{0.05};
+        ///@}
+
+        /** \name Feasibility */
+        ///@{
+        /** \brief Footprint a rollout must keep inside the workspace when not pushing (the planners' one). */
+        Footprint footprint{Footprint::mushrCar()};
+        /** \brief Footprint when pushing: the block on the bumper reaches further ahead. */
+        Footprint pushFootprint{Footprint::mushrCarrying()};
+        /** \brief Whether rollouts that hit the Environment's static obstacles are infeasible too (not only
+            those that leave the workspace). */
+        bool avoidObstacles{true};
+        ///@}
+
+        /** \brief The steering limit of a phase: pushSteeringLimit when pushing, else freeSteeringLimit. */
+        double steeringLimit(bool pushing) const { return pushing ? pushSteeringLimit : freeSteeringLimit; }
+
+        /** \brief The first unusable value, or nothing when all are usable. */
+        std::optional<MPCParameterProblem> findProblem() const;
+
+        /** \brief Throws std::invalid_argument describing findProblem() unless there is none. */
+        void validate() const;
+    };
+}  // namespace ompl_pushr
+
+#endif

@@ -1,0 +1,102 @@
+#ifndef OMPL_PUSHR_PIPELINE_PUSHR_PLANNER_PARAMETERS_H
+#define OMPL_PUSHR_PIPELINE_PUSHR_PLANNER_PARAMETERS_H
+
+#include "ompl_pushr/assignment/ScenarioAssignment.h"
+#include "ompl_pushr/multirobot/CLCBSParameters.h"
+#include "ompl_pushr/plan/PlanValidator.h"
+#include "ompl_pushr/state_spaces/CarKinematics.h"
+#include "ompl_pushr/validity/Environment.h"
+#include "ompl_pushr/validity/Footprint.h"
+
+namespace ompl_pushr
+{
+    /** \brief Every tunable of PushrPlanner, defaulting to the paper's values (Sec. IV-F, V) and the
+        original code's geometry (pushr-code.md §3.6). */
+    struct PushrPlannerParameters
+    {
+        /** \name Car and profiles
+            The approach profile drives to the blocks, the push profile carries them, the back-off
+            profile leaves a delivered block in later rounds. */
+        ///@{
+        double wheelbase{kMushrWheelbase};
+        /** \brief Speed of every plan, m/s (v_max). */
+        double speed{kPaperSpeedLimit};
+        /** \brief Seconds per CL-CBS step; 0 means 1 / scenario.scale, as the original. */
+        double stepDuration{0.0};
+        /** \brief The car's footprint when it is not carrying a block. */
+        Footprint carFootprint{Footprint::mushrCar()};
+        double approachSteeringLimit{kPaperFreeSteeringLimit};  ///< rad, phi_max when not pushing
+        double pushSteeringLimit{kPaperPushSteeringLimit};      ///< rad, the stable-pushing limit
+        double backOffSteeringLimit{kPaperFreeSteeringLimit};   ///< rad
+        /** \brief Whether the approach of later rounds may reverse (the original's `backup` profile);
+            the first approach and every push are forward only. */
+        bool backOffReverse{true};
+        ///@}
+
+        /** \name Geometry of contact and of the straight final stretches */
+        ///@{
+        /** \brief Gap left between bumper and block face when the approach ends (m). The rear axle then
+            sits carFootprint.front + size/2 + gap behind the block centre (0.45 m + gap for MuSHR, the
+            original's offset), so the free footprint never touches the block it is about to push; the
+            pushing footprint is lengthened by the same gap so that it always covers the block. */
+        double contactGap{0.01};
+        /** \brief Length of the straight final approach and of the straight final push (m); CL-CBS plans
+            to a pre-goal this far behind (pushr-code.md §1.3). 0 disables the straights. */
+        double finalStraightLength{0.5};
+        /** \brief The shortest straight tried when the full one makes a robot's path much longer or
+            impossible (m): with the pushing radius of 1.69 m a goal against a wall may leave no room for
+            0.5 m. Each robot alone tries finalStraightLength, minus finalStraightStep, ... down to this. */
+        double minFinalStraightLength{0.1};
+        /** \brief Decrement between the straight lengths tried (m). */
+        double finalStraightStep{0.1};
+        /** \brief A longer straight is kept while the robot's solo duration stays within this many
+            seconds of its fastest choice. */
+        double straightSlack{2.0};
+        /** \brief Wall-clock limit of one solo search of that choice, s. */
+        double soloTimeLimit{1.0};
+        ///@}
+
+        /** \name Search */
+        ///@{
+        /** \brief The CL-CBS parameters of the forward-only segments (steering, reverse and footprints come
+            from the profiles above). PuSHR's profile, with the Dubins shot tried from 10 footprint lengths
+            as the original's forward-only profiles (pushr-code.md §3.4): from 3 the lattice alone cannot
+            line a pushing car up with goals against the workspace edge. */
+        CLCBSParameters clcbs{forwardSearchParameters()};
+        /** \brief The CL-CBS parameters of the approaches with back-off (reverse allowed): PuSHR's profile,
+            the Reeds-Shepp shot from 3 footprint lengths as the original. */
+        CLCBSParameters clcbsBackOff{CLCBSParameters::pushr()};
+        /** \brief Wall-clock limit of one CL-CBS call, s. */
+        double segmentTimeLimit{30.0};
+        /** \brief Wall-clock limit of the whole planning, s (the termination condition given to
+            PushrPlanner::plan() is honoured as well). */
+        double totalTimeLimit{120.0};
+        /** \brief ECBS-TA options (suboptimality w = 1.3, the paper's). */
+        AssignmentOptions assignment;
+        /** \brief Use the scenario's given assignment (format A; round robin over the robots for
+            format B, as the original's baselines) instead of ECBS-TA. */
+        bool useGivenAssignment{false};
+        ///@}
+
+        /** \name Workspace */
+        ///@{
+        BoundsPolicy boundsPolicy{BoundsPolicy::FootprintInside};
+        /** \brief How far the footprint may leave the workspace (m): the goals of the original put the
+            car body up to 0.1 m beyond the 4 x 6 m rectangle (pushr-code.md §2.2). */
+        double boundsMargin{0.5};
+        ///@}
+
+        /** \brief Options of the plan validator run on every segment. */
+        PlanValidatorOptions validation;
+
+        /** \brief PuSHR's CL-CBS profile with the original's Dubins-shot range for forward-only search. */
+        static CLCBSParameters forwardSearchParameters()
+        {
+            CLCBSParameters parameters = CLCBSParameters::pushr();
+            parameters.analyticExpansionFactor = 10.0;
+            return parameters;
+        }
+    };
+}  // namespace ompl_pushr
+
+#endif

@@ -1,0 +1,129 @@
+#ifndef OMPL_PUSHR_SIM_TRIAL_RUNNER_H
+#define OMPL_PUSHR_SIM_TRIAL_RUNNER_H
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <ompl/util/ClassForward.h>
+
+#include "ompl_pushr/control/ControlLibrary.h"
+#include "ompl_pushr/control/MPCParameters.h"
+#include "ompl_pushr/plan/Trajectory.h"
+#include "ompl_pushr/scenario/Scenario.h"
+#include "ompl_pushr/sim/Simulator.h"
+#include "ompl_pushr/validity/Environment.h"
+
+namespace ompl_pushr
+{
+    OMPL_CLASS_FORWARD(TrialRunner);
+
+    /** \brief How a trial is run. */
+    struct TrialOptions
+    {
+        SimulatorParameters simulator;
+        MPCParameters mpc;
+        /** \brief Actuation error per robot: empty = ideal actuators, one entry = the same for every robot. */
+        std::vector<ActuationError> actuation;
+        /** \brief Simulated seconds after which the trial stops; 0 = the plans' end plus timeSlack. */
+        double timeLimit{0.0};
+        /** \brief Seconds allowed beyond the plans' end when timeLimit is 0. */
+        double timeSlack{30.0};
+        /** \brief A block has arrived when its centre is this close to its goal, metres (paper Sec. V-A). */
+        double goalTolerance{0.1};
+        /** \brief Record the poses at every control period in TrialMetrics::trace. */
+        bool recordTrace{false};
+    };
+
+    /** \brief Poses over a trial, one sample per control period (and one at t = 0). */
+    struct TrialTrace
+    {
+        std::vector<double> times;
+        std::vector<std::vector<Pose2>> carPoses;    ///< [sample][robot]
+        std::vector<std::vector<Pose2>> blockPoses;  ///< [sample][block]
+    };
+
+    /** \brief The outcome of one trial, with the paper's metrics (Sec. V-A). */
+    struct TrialMetrics
+    {
+        /** \brief Every block ends within goalTolerance of its goal, and no collision happened. */
+        bool success{false};
+        /** \brief Two robots' bodies overlapped (or a robot hit a static obstacle); the trial ended there. */
+        bool collision{false};
+        /** \brief The time limit came before every robot finished its plan. */
+        bool timeout{false};
+        /** \brief Seconds from the plan's start until the last block reached its goal region for good (NaN
+            if a block is not in it at the end; 0 without blocks). */
+        double makespan{std::numeric_limits<double>::quiet_NaN()};
+        /** \brief Least distance between two robots' reference points over the trial, metres (+inf with one
+            robot). */
+        double minDistance{std::numeric_limits<double>::infinity()};
+        /** \brief Final distance of each block's centre from its goal, metres. */
+        std::vector<double> blockErrors;
+        /** \brief When each block entered its goal region for good (NaN if it is not in it at the end). */
+        std::vector<double> blockArrivalTimes;
+        /** \brief Largest distance of each robot from its plan (its MPC's progress point) while tracking. */
+        std::vector<double> maxOffPlanDistance;
+        std::vector<Pose2> finalCarPoses;
+        std::vector<Pose2> finalBlockPoses;
+        /** \brief Simulated seconds. */
+        double duration{0.0};
+        /** \brief The first collision (time NaN and robots -1 without one; robotB -1 for an obstacle). */
+        SimulatorCollision firstCollision;
+        /** \brief Physics steps with a numerically degenerate contact (should be 0). */
+        std::size_t unresolvedContacts{0};
+        /** \brief Filled when TrialOptions::recordTrace is set. */
+        TrialTrace trace;
+    };
+
+    /** \brief Runs PuSHR's execution stage on given plans: one TrackingMPC per robot (decentralised: each
+        sees only its own plan and the others' current poses and speeds) driving a Simulator with the blocks,
+        from given (possibly perturbed) starts, until every robot has finished, two collide, or time runs
+        out. Thread-safe: run() keeps no state, so trials of a Monte-Carlo study can run in parallel on one
+        runner (the control libraries are built once and shared). */
+    class TrialRunner
+    {
+    public:
+        /** \brief One plan per robot (times from 0), the blocks (start = where they are, goal = where they
+            must go), and the static environment the MPCs keep to (bounds and obstacles; the blocks are
+            simulated, not obstacles). Throws std::invalid_argument on unusable input. */
+        TrialRunner(std::vector<Trajectory> plans, std::vector<Block> blocks, Environment environment,
+                    TrialOptions options = {});
+
+        /** \brief A trial from the plans' own start poses. */
+        TrialMetrics run(std::uint64_t seed = 0) const;
+
+        /** \brief A trial with the robots starting at \e starts (one per plan); \e seed drives the actuation
+            noise. */
+        TrialMetrics run(const std::vector<Pose2> &starts, std::uint64_t seed) const;
+
+        const TrialOptions &getOptions() const { return options_; }
+        const std::vector<Trajectory> &getPlans() const { return plans_; }
+
+        /** \brief The plans' start poses. */
+        std::vector<Pose2> planStarts() const;
+
+        /** \brief The latest time of any plan's last point, s. */
+        double planEndTime() const;
+
+    private:
+        /** \brief OMPL_WARN if the MPC's push steering (plus actuation offset) exceeds what the simulated
+            contact holds: such trials lose blocks by construction, not by the plan. */
+        void warnIfPushesCannotHold() const;
+
+        std::vector<Trajectory> plans_;
+        std::vector<Block> blocks_;
+        Environment environment_;
+        TrialOptions options_;
+        ControlLibraryPtr freeLibrary_;
+        ControlLibraryPtr pushLibrary_;
+    };
+
+    /** \brief Starts moved uniformly within a disc of \e radius metres and turned uniformly within
+        +-\e yawRange radians (the paper's Monte-Carlo perturbation, Sec. V-A: radius 0.05 m), from \e seed. */
+    std::vector<Pose2> perturbStarts(const std::vector<Pose2> &starts, double radius, double yawRange,
+                                     std::uint64_t seed);
+}  // namespace ompl_pushr
+
+#endif

@@ -1,0 +1,81 @@
+// Private to the assignment library: ECBS-TA's low level, a focal A* (A*_epsilon) in space-time.
+#ifndef OMPL_PUSHR_ASSIGNMENT_SRC_LOW_LEVEL_SEARCH_H
+#define OMPL_PUSHR_ASSIGNMENT_SRC_LOW_LEVEL_SEARCH_H
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include "SearchTypes.h"
+#include "ompl_pushr/assignment/GridDistanceCache.h"
+
+namespace ompl_pushr::ecbsta
+{
+    /** Where the other robots are, for counting the conflicts a candidate path would have with them
+        (the low level's focal heuristic). Built once per low-level search from the other plans. */
+    class ReservationTable
+    {
+    public:
+        /** Every plan except plans[excluded] (null entries are robots not planned yet). */
+        ReservationTable(std::size_t cellCount, const PlanSet &plans, std::size_t excluded,
+                         const std::vector<TaskCells> &tasks);
+
+        /** Other robots in \e cell at \e time (resting robots included). */
+        int occupancy(int time, int cell) const;
+
+        /** Other robots moving to -> from while one moves from -> to, time -> time + 1. */
+        int swaps(int time, int from, int to) const;
+
+        /** Uncollected blocks of other robots in \e cell at \e time. */
+        int pendingBlocks(int time, int cell) const;
+
+        /** Conflicts a robot resting in \e cell after \e time would have: later visits of others,
+            others resting there, and their blocks there collected later. */
+        int conflictsAfter(int time, int cell) const;
+
+    private:
+        std::size_t cellCount_;
+        int horizon_{0};  ///< from this time on every other robot rests
+        bool dense_{false};
+        std::vector<std::uint16_t> denseCounts_;              ///< [time * cellCount + cell], time < horizon
+        std::unordered_map<std::uint64_t, int> sparseCounts_;  ///< same, when the dense table would be large
+        std::vector<int> restCounts_;                          ///< per cell, time >= horizon
+        std::unordered_map<std::uint64_t, int> moves_;         ///< (time, from, to) of other robots' moves
+        std::vector<std::vector<int>> pickupTimesByCell_;      ///< empty if no other robot carries a block
+    };
+
+    struct LowLevelRequest
+    {
+        const GridDistanceCache *distances{nullptr};
+        int start{0};
+        const TaskCells *task{nullptr};  ///< null: no task, rest anywhere
+        const Constraints *constraints{nullptr};
+        const ReservationTable *others{nullptr};
+        double suboptimality{1.0};
+        /** Waiting in the final cell after the task is done costs nothing (the original library's
+            objective); otherwise every step costs one and a path costs its rest time. */
+        bool goalWaitsFree{false};
+        const ompl::base::PlannerTerminationCondition *ptc{nullptr};
+    };
+
+    struct LowLevelResult
+    {
+        enum class Outcome
+        {
+            Found,
+            NoPath,  ///< proven: no path satisfies the constraints
+            Aborted  ///< the termination condition fired
+        };
+        Outcome outcome{Outcome::NoPath};
+        AgentPlan plan;  ///< cells, pickupTime, cost and lowerBound when found
+        std::size_t expansions{0};
+    };
+
+    /** A path for one robot that satisfies its constraints, costs at most suboptimality times the
+        optimum, and among such paths favours few conflicts with the others. */
+    LowLevelResult planAgent(const LowLevelRequest &request);
+}  // namespace ompl_pushr::ecbsta
+
+#endif

@@ -1,0 +1,381 @@
+#include "ompl_pushr/io/ClcbsInstanceFormat.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "ompl_pushr/io/AtomicFileWriter.h"
+#include "ompl_pushr/io/InputError.h"
+
+namespace ompl_pushr
+{
+    RobotModel ClcbsOriginalCar::robotModel()
+    {
+        RobotModel model;
+        model.wheelbase = kWheelbase;
+        model.maxSteering = steeringForRadius(kWheelbase, kTurningRadius);
+        model.allowReverse = true;
+        model.footprint = {kFront, kBack, 0.5 * kWidth};
+        return model;
+    }
+
+    namespace
+    {
+        /** The benchmark's largest file (300 x 300, 100 agents, 100 obstacles) is 10 kB. */
+        constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
+        constexpr std::size_t kMaxQuotedChars = 60;
+        constexpr double kBoundsTolerance = 1e-9;
+
+        /** A short one-line rendering of a node for messages; bounded, since YAML aliases can make
+            a small file describe a huge tree. */
+        void describeInto(const YAML::Node &node, std::string &out)
+        {
+            if (out.size() > kMaxQuotedChars)
+                return;
+            if (!node.IsDefined() || node.IsNull())
+            {
+                out += "null";
+                return;
+            }
+            if (node.IsScalar())
+            {
+                std::string text = node.Scalar().empty() ? std::string("''") : node.Scalar();
+                std::replace_if(
+                    text.begin(), text.end(), [](unsigned char c) { return std::iscntrl(c) != 0; }, ' ');
+                out += text;
+                return;
+            }
+            const bool isMap = node.IsMap();
+            out += isMap ? "{" : "[";
+            bool first = true;
+            for (const auto &item : node)
+            {
+                if (out.size() > kMaxQuotedChars)
+                    break;
+                if (!first)
+                    out += ", ";
+                first = false;
+                if (isMap)
+                {
+                    describeInto(item.first, out);
+                    out += ": ";
+                    describeInto(item.second, out);
+                }
+                else
+                    describeInto(item, out);
+            }
+            out += isMap ? "}" : "]";
+        }
+
+        std::string describe(const YAML::Node &node)
+        {
+            std::string out;
+            describeInto(node, out);
+            if (out.size() > kMaxQuotedChars)
+                out = out.substr(0, kMaxQuotedChars) + "...";
+            return out;
+        }
+
+        std::string formatNumber(double value)
+        {
+            std::ostringstream out;
+            out.precision(6);
+            out << value;
+            return out.str();
+        }
+
+        class InstanceReader
+        {
+        public:
+            explicit InstanceReader(std::string path) : path_(std::move(path)) {}
+
+            ClcbsInstance read()
+            {
+                const YAML::Node root = load();
+                if (!root.IsMap())
+                    fail("", "expected a mapping with 'map' and 'agents'", describe(root));
+                requireOnlyKeys(root, "", {"map", "agents"});
+
+                ClcbsInstance instance;
+                instance.path = path_;
+                readMap(require(root, "map", ""), instance);
+                readAgents(require(root, "agents", ""), instance);
+
+                MultiRobotProblem &problem = instance.problem;
+                problem.speed = ClcbsOriginalCar::kStepLength / ClcbsOriginalCar::kStepDuration;
+                problem.stepDuration = ClcbsOriginalCar::kStepDuration;
+                problem.robots.assign(problem.starts.size(), ClcbsOriginalCar::robotModel());
+
+                instance.parameters = CLCBSParameters::originalBenchmark();
+                return instance;
+            }
+
+        private:
+            [[noreturn]] void fail(const std::string &key, const std::string &problem,
+                                   const std::string &value = "") const
+            {
+                throw InputError(path_, key, problem, value);
+            }
+
+            YAML::Node load() const
+            {
+                namespace fs = std::filesystem;
+                std::error_code error;
+                const fs::file_status status = fs::status(path_, error);
+                if (error || !fs::exists(status))
+                    fail("", "no such file");
+                if (fs::is_directory(status))
+                    fail("", "is a directory, not a CL-CBS instance");
+                const std::uintmax_t size = fs::file_size(path_, error);
+                if (!error && size > kMaxFileBytes)
+                    fail("", "too large for a CL-CBS instance", std::to_string(size) + " bytes");
+                try
+                {
+                    return YAML::LoadFile(path_);
+                }
+                catch (const YAML::BadFile &)
+                {
+                    fail("", std::string("cannot be read: ") + std::strerror(errno));
+                }
+                catch (const YAML::Exception &e)
+                {
+                    fail("", "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+                }
+            }
+
+            YAML::Node require(const YAML::Node &parent, const std::string &name, const std::string &parentKey) const
+            {
+                const YAML::Node child = parent[name];
+                if (!child.IsDefined())
+                    fail(join(parentKey, name), "missing");
+                return child;
+            }
+
+            void requireOnlyKeys(const YAML::Node &node, const std::string &key,
+                                 const std::set<std::string> &allowed) const
+            {
+                for (const auto &item : node)
+                {
+                    const std::string name = item.first.IsScalar() ? item.first.Scalar() : describe(item.first);
+                    if (allowed.count(name) == 0)
+                    {
+                        std::string expected;
+                        for (const auto &candidate : allowed)
+                            expected += (expected.empty() ? "" : ", ") + candidate;
+                        fail(join(key, name), "unknown key (expected " + expected + ")");
+                    }
+                }
+            }
+
+            static std::string join(const std::string &parent, const std::string &child)
+            {
+                return parent.empty() ? child : parent + "." + child;
+            }
+
+            double number(const YAML::Node &node, const std::string &key) const
+            {
+                if (!node.IsScalar())
+                    fail(key, "expected a number", describe(node));
+                const std::string &text = node.Scalar();
+                errno = 0;
+                char *end = nullptr;
+                const double value = std::strtod(text.c_str(), &end);
+                if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
+                    fail(key, "expected a number", describe(node));
+                if (!std::isfinite(value))
+                    fail(key, "expected a finite number", describe(node));
+                return value;
+            }
+
+            std::vector<double> numbers(const YAML::Node &node, const std::string &key, std::size_t count) const
+            {
+                if (!node.IsSequence() || node.size() != count)
+                    fail(key, "expected a list of " + std::to_string(count) + " numbers", describe(node));
+                std::vector<double> values;
+                for (std::size_t i = 0; i < count; ++i)
+                    values.push_back(number(node[i], key + "[" + std::to_string(i) + "]"));
+                return values;
+            }
+
+            void readMap(const YAML::Node &map, ClcbsInstance &instance) const
+            {
+                if (!map.IsMap())
+                    fail("map", "expected a mapping with 'dimensions' and 'obstacles'", describe(map));
+                requireOnlyKeys(map, "map", {"dimensions", "obstacles"});
+                const std::vector<double> dimensions = numbers(require(map, "dimensions", "map"), "map.dimensions", 2);
+                for (std::size_t i = 0; i < 2; ++i)
+                    if (!(dimensions[i] > 0.0))
+                        fail("map.dimensions[" + std::to_string(i) + "]", "must be positive",
+                             formatNumber(dimensions[i]));
+                instance.width = dimensions[0];
+                instance.height = dimensions[1];
+
+                Environment &environment = instance.problem.environment;
+                environment.bounds = {0.0, 0.0, instance.width, instance.height};
+                environment.boundsPolicy = BoundsPolicy::ReferencePointOnly;
+                environment.boundsMargin = 0.0;
+
+                const YAML::Node obstacles = map["obstacles"];
+                if (!obstacles.IsDefined() || obstacles.IsNull())
+                    return;
+                if (!obstacles.IsSequence())
+                    fail("map.obstacles", "expected a list of [x, y] points", describe(obstacles));
+                for (std::size_t i = 0; i < obstacles.size(); ++i)
+                {
+                    const std::vector<double> point =
+                        numbers(obstacles[i], "map.obstacles[" + std::to_string(i) + "]", 2);
+                    // The generator pads empty maps with [-1, -1]; the original inserts it as an
+                    // obstacle that lies outside the map and never matters.
+                    if (point[0] == -1.0 && point[1] == -1.0)
+                        continue;
+                    environment.circleObstacles.push_back({point[0], point[1], ClcbsOriginalCar::kObstacleRadius});
+                }
+            }
+
+            Pose2 pose(const YAML::Node &node, const std::string &key, const ClcbsInstance &instance) const
+            {
+                const std::vector<double> values = numbers(node, key, 3);
+                if (values[0] < -kBoundsTolerance || values[0] > instance.width + kBoundsTolerance)
+                    fail(key + "[0]", "x outside the map [0, " + formatNumber(instance.width) + "]",
+                         formatNumber(values[0]));
+                if (values[1] < -kBoundsTolerance || values[1] > instance.height + kBoundsTolerance)
+                    fail(key + "[1]", "y outside the map [0, " + formatNumber(instance.height) + "]",
+                         formatNumber(values[1]));
+                return {values[0], values[1], normalizeAngle(-values[2])};
+            }
+
+            void readAgents(const YAML::Node &agents, ClcbsInstance &instance) const
+            {
+                if (!agents.IsSequence())
+                    fail("agents", "expected a list of {name, start, goal}", describe(agents));
+                if (agents.size() == 0)
+                    fail("agents", "no agents");
+                std::set<std::string> names;
+                for (std::size_t i = 0; i < agents.size(); ++i)
+                {
+                    const YAML::Node agent = agents[i];
+                    const std::string key = "agents[" + std::to_string(i) + "]";
+                    if (!agent.IsMap())
+                        fail(key, "expected a mapping {name, start, goal}", describe(agent));
+                    requireOnlyKeys(agent, key, {"name", "start", "goal"});
+                    std::string name = "agent" + std::to_string(i);
+                    if (agent["name"].IsDefined())
+                    {
+                        if (!agent["name"].IsScalar() || agent["name"].Scalar().empty())
+                            fail(key + ".name", "expected a name", describe(agent["name"]));
+                        name = agent["name"].Scalar();
+                    }
+                    if (!names.insert(name).second)
+                        fail(key + ".name", "duplicate agent name", name);
+                    instance.agentNames.push_back(name);
+                    instance.problem.starts.push_back(pose(require(agent, "start", key), key + ".start", instance));
+                    instance.problem.goals.push_back(pose(require(agent, "goal", key), key + ".goal", instance));
+                }
+            }
+
+            std::string path_;
+        };
+
+        /** The index of the first point from which the trajectory stands still to its end. */
+        std::size_t arrivalIndex(const Trajectory &trajectory)
+        {
+            if (trajectory.empty())
+                return 0;
+            const Pose2 &last = trajectory.back().pose;
+            std::size_t index = trajectory.size() - 1;
+            while (index > 0)
+            {
+                const Pose2 &previous = trajectory[index - 1].pose;
+                if (distanceXY(previous, last) > 1e-9 || std::abs(angleDifference(previous.yaw, last.yaw)) > 1e-9)
+                    break;
+                --index;
+            }
+            return index;
+        }
+    }  // namespace
+
+    ClcbsInstance readClcbsInstance(const std::string &path)
+    {
+        return InstanceReader(path).read();
+    }
+
+    std::vector<double> arrivalTimes(const std::vector<Trajectory> &trajectories)
+    {
+        std::vector<double> arrivals;
+        arrivals.reserve(trajectories.size());
+        for (const Trajectory &trajectory : trajectories)
+            arrivals.push_back(trajectory.empty() ? 0.0 : trajectory[arrivalIndex(trajectory)].time);
+        return arrivals;
+    }
+
+    ClcbsStatistics clcbsStatistics(const ClcbsInstance &instance, const MultiRobotSolution &solution)
+    {
+        ClcbsStatistics statistics;
+        statistics.cost = solution.cost;
+        statistics.runtime = solution.runtime;
+        // The original counts every step (wait or move) as one step length.
+        const double stepLengthPerSecond = instance.problem.speed;
+        for (const double arrival : arrivalTimes(solution.trajectories))
+        {
+            statistics.makespan = std::max(statistics.makespan, arrival * stepLengthPerSecond);
+            statistics.flowtime += arrival * stepLengthPerSecond;
+        }
+        return statistics;
+    }
+
+    void writeClcbsSolution(const std::string &path, const ClcbsInstance &instance, const MultiRobotSolution &solution)
+    {
+        if (solution.trajectories.size() != instance.agentNames.size())
+            throw std::runtime_error(path + ": the solution has " + std::to_string(solution.trajectories.size()) +
+                                     " trajectories for " + std::to_string(instance.agentNames.size()) + " agents");
+        const ClcbsStatistics statistics = clcbsStatistics(instance, solution);
+        YAML::Emitter out;
+        out.SetDoublePrecision(12);
+        out << YAML::BeginMap;
+        out << YAML::Key << "statistics" << YAML::Value << YAML::BeginMap;
+        out << YAML::Key << "cost" << YAML::Value << statistics.cost;
+        out << YAML::Key << "makespan" << YAML::Value << statistics.makespan;
+        out << YAML::Key << "flowtime" << YAML::Value << statistics.flowtime;
+        out << YAML::Key << "runtime" << YAML::Value << statistics.runtime;
+        out << YAML::EndMap;
+        out << YAML::Key << "schedule" << YAML::Value << YAML::BeginMap;
+        const double stepDuration = instance.problem.stepDuration;
+        for (std::size_t agent = 0; agent < solution.trajectories.size(); ++agent)
+        {
+            const Trajectory &trajectory = solution.trajectories[agent];
+            out << YAML::Key << instance.agentNames[agent] << YAML::Value << YAML::BeginSeq;
+            const std::size_t end = trajectory.empty() ? 0 : arrivalIndex(trajectory) + 1;
+            for (std::size_t i = 0; i < end; ++i)
+            {
+                const TrajectoryPoint &point = trajectory[i];
+                out << YAML::BeginMap;
+                out << YAML::Key << "x" << YAML::Value << point.pose.x;
+                out << YAML::Key << "y" << YAML::Value << point.pose.y;
+                out << YAML::Key << "yaw" << YAML::Value << normalizeAngle(-point.pose.yaw);
+                const double steps = point.time / stepDuration;
+                out << YAML::Key << "t" << YAML::Value;
+                if (std::abs(steps - std::round(steps)) < 1e-6)
+                    out << static_cast<long long>(std::llround(steps));
+                else
+                    out << steps;
+                out << YAML::EndMap;
+            }
+            out << YAML::EndSeq;
+        }
+        out << YAML::EndMap;
+        out << YAML::EndMap;
+        if (!out.good())
+            throw std::runtime_error(path + ": cannot format the solution: " + out.GetLastError());
+        AtomicFileWriter writer(path);
+        writer.stream() << out.c_str() << "\n";
+        writer.commit();
+    }
+}  // namespace ompl_pushr

@@ -1,0 +1,252 @@
+#include "ompl_pushr/io/MPCParametersYaml.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "ompl_pushr/io/InputError.h"
+
+namespace ompl_pushr
+{
+    namespace
+    {
+        /** A parameter file is a few hundred bytes; anything this large is not one. */
+        constexpr std::streamoff kMaxFileBytes = 1 << 20;
+
+        std::string quoted(const YAML::Node &node)
+        {
+            if (node.IsScalar())
+                return node.Scalar().substr(0, 60);
+            return node.IsMap() ? "a map" : node.IsSequence() ? "a list" : "null";
+        }
+
+        class Reader
+        {
+        public:
+            explicit Reader(std::string source) : source_(std::move(source)) {}
+
+            double number(const YAML::Node &node, const std::string &key) const
+            {
+                if (!node.IsScalar())
+                    fail(key, "must be a number", node);
+                double value;
+                try
+                {
+                    value = node.as<double>();
+                }
+                catch (const YAML::Exception &)
+                {
+                    fail(key, "must be a number", node);
+                }
+                if (!std::isfinite(value))
+                    fail(key, "must be finite", node);
+                return value;
+            }
+
+            unsigned count(const YAML::Node &node, const std::string &key) const
+            {
+                const double value = number(node, key);
+                if (value < 0.0 || value != std::floor(value) || value > std::numeric_limits<unsigned>::max())
+                    fail(key, "must be a non-negative whole number", node);
+                return static_cast<unsigned>(value);
+            }
+
+            bool flag(const YAML::Node &node, const std::string &key) const
+            {
+                try
+                {
+                    if (node.IsScalar())
+                        return node.as<bool>();
+                }
+                catch (const YAML::Exception &)
+                {
+                }
+                fail(key, "must be true or false", node);
+            }
+
+            CrossTrackModel crossTrackModel(const YAML::Node &node, const std::string &key) const
+            {
+                if (node.IsScalar() && node.Scalar() == toString(CrossTrackModel::Path))
+                    return CrossTrackModel::Path;
+                if (node.IsScalar() && node.Scalar() == toString(CrossTrackModel::ReferenceLine))
+                    return CrossTrackModel::ReferenceLine;
+                fail(key, "must be path or reference_line", node);
+            }
+
+            void footprint(const YAML::Node &node, const std::string &key, Footprint &out) const
+            {
+                if (!node.IsMap())
+                    fail(key, "must be a map {front, back, half_width}", node);
+                for (const auto &item : node)
+                {
+                    const std::string name = item.first.as<std::string>();
+                    const std::string path = key + "." + name;
+                    if (name == "front")
+                        out.front = number(item.second, path);
+                    else if (name == "back")
+                        out.back = number(item.second, path);
+                    else if (name == "half_width")
+                        out.halfWidth = number(item.second, path);
+                    else
+                        fail(path, "is not a footprint key (front, back, half_width)", item.second);
+                }
+            }
+
+            [[noreturn]] void fail(const std::string &key, const std::string &problem, const YAML::Node &node) const
+            {
+                throw InputError(source_, key, problem, quoted(node));
+            }
+
+            const std::string &source() const { return source_; }
+
+        private:
+            std::string source_;
+        };
+
+        using Setter = std::function<void(const Reader &, const YAML::Node &, const std::string &, MPCParameters &)>;
+
+        const std::map<std::string, Setter> &setters()
+        {
+            static const std::map<std::string, Setter> table = []
+            {
+                std::map<std::string, Setter> t;
+                auto real = [&t](const char *key, double MPCParameters::*member)
+                {
+                    t[key] = [member](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
+                    { p.*member = r.number(n, k); };
+                };
+                auto whole = [&t](const char *key, unsigned MPCParameters::*member)
+                {
+                    t[key] = [member](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
+                    { p.*member = r.count(n, k); };
+                };
+                real("wheelbase", &MPCParameters::wheelbase);
+                real("speed", &MPCParameters::speed);
+                whole("rollout_count", &MPCParameters::rolloutCount);
+                whole("horizon_steps", &MPCParameters::horizonSteps);
+                real("step_duration", &MPCParameters::stepDuration);
+                whole("steering_levels", &MPCParameters::steeringLevels);
+                whole("steering_blocks", &MPCParameters::steeringBlocks);
+                real("free_steering_limit", &MPCParameters::freeSteeringLimit);
+                real("push_steering_limit", &MPCParameters::pushSteeringLimit);
+                real("look_ahead_distance", &MPCParameters::lookAheadDistance);
+                real("progress_window", &MPCParameters::progressWindow);
+                real("sample_spacing", &MPCParameters::sampleSpacing);
+                t["cross_track_model"] = [](const Reader &r, const YAML::Node &n, const std::string &k,
+                                            MPCParameters &p) { p.crossTrackModel = r.crossTrackModel(n, k); };
+                real("cross_track_weight", &MPCParameters::crossTrackWeight);
+                real("timing_weight", &MPCParameters::timingWeight);
+                real("collision_weight", &MPCParameters::collisionWeight);
+                real("collision_scale", &MPCParameters::collisionScale);
+                real("collision_cutoff", &MPCParameters::collisionCutoff);
+                real("timing_offset", &MPCParameters::timingOffset);
+                real("goal_tolerance", &MPCParameters::goalTolerance);
+                real("gear_switch_tolerance", &MPCParameters::gearSwitchTolerance);
+                t["footprint"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
+                { r.footprint(n, k, p.footprint); };
+                t["push_footprint"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
+                { r.footprint(n, k, p.pushFootprint); };
+                t["avoid_obstacles"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
+                { p.avoidObstacles = r.flag(n, k); };
+                return t;
+            }();
+            return table;
+        }
+
+        std::string formatNumber(double value)
+        {
+            std::ostringstream out;
+            out << std::setprecision(17) << value;
+            return out.str();
+        }
+    }  // namespace
+
+    MPCParameters parseMPCParameters(const std::string &yamlText, const std::string &sourceName)
+    {
+        const Reader reader(sourceName);
+        YAML::Node root;
+        try
+        {
+            root = YAML::Load(yamlText);
+        }
+        catch (const YAML::Exception &error)
+        {
+            throw InputError(sourceName, "", "is not valid YAML: " + error.msg,
+                             "line " + std::to_string(error.mark.line + 1));
+        }
+        MPCParameters parameters;
+        if (!root.IsDefined() || root.IsNull())
+            return parameters;
+        if (!root.IsMap())
+            reader.fail("", "must be a map of MPC parameters", root);
+        for (const auto &item : root)
+        {
+            if (!item.first.IsScalar())
+                reader.fail("", "keys must be names", item.first);
+            const std::string key = item.first.Scalar();
+            const auto setter = setters().find(key);
+            if (setter == setters().end())
+                reader.fail(key, "is not an MPC parameter", item.second);
+            setter->second(reader, item.second, key, parameters);
+        }
+        if (const auto problem = parameters.findProblem())
+            throw InputError(sourceName, problem->key, problem->problem, problem->value);
+        return parameters;
+    }
+
+    MPCParameters loadMPCParameters(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw InputError(path, "", "cannot be opened");
+        in.seekg(0, std::ios::end);
+        if (in.tellg() > kMaxFileBytes)
+            throw InputError(path, "", "is too large for an MPC parameter file");
+        in.seekg(0, std::ios::beg);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return parseMPCParameters(text.str(), path);
+    }
+
+    std::string mpcParametersToYaml(const MPCParameters &p)
+    {
+        std::ostringstream out;
+        auto line = [&out](const char *key, const std::string &value) { out << key << ": " << value << "\n"; };
+        auto footprint = [](const Footprint &f)
+        {
+            return "{front: " + formatNumber(f.front) + ", back: " + formatNumber(f.back) +
+                   ", half_width: " + formatNumber(f.halfWidth) + "}";
+        };
+        line("wheelbase", formatNumber(p.wheelbase));
+        line("speed", formatNumber(p.speed));
+        line("rollout_count", std::to_string(p.rolloutCount));
+        line("horizon_steps", std::to_string(p.horizonSteps));
+        line("step_duration", formatNumber(p.stepDuration));
+        line("steering_levels", std::to_string(p.steeringLevels));
+        line("steering_blocks", std::to_string(p.steeringBlocks));
+        line("free_steering_limit", formatNumber(p.freeSteeringLimit));
+        line("push_steering_limit", formatNumber(p.pushSteeringLimit));
+        line("look_ahead_distance", formatNumber(p.lookAheadDistance));
+        line("progress_window", formatNumber(p.progressWindow));
+        line("sample_spacing", formatNumber(p.sampleSpacing));
+        line("cross_track_model", toString(p.crossTrackModel));
+        line("cross_track_weight", formatNumber(p.crossTrackWeight));
+        line("timing_weight", formatNumber(p.timingWeight));
+        line("collision_weight", formatNumber(p.collisionWeight));
+        line("collision_scale", formatNumber(p.collisionScale));
+        line("collision_cutoff", formatNumber(p.collisionCutoff));
+        line("timing_offset", formatNumber(p.timingOffset));
+        line("goal_tolerance", formatNumber(p.goalTolerance));
+        line("gear_switch_tolerance", formatNumber(p.gearSwitchTolerance));
+        line("footprint", footprint(p.footprint));
+        line("push_footprint", footprint(p.pushFootprint));
+        line("avoid_obstacles", p.avoidObstacles ? "true" : "false");
+        return out.str();
+    }
+}  // namespace ompl_pushr

@@ -1,0 +1,39 @@
+#include "ompl_pushr/multirobot/CLCBSSearch.h"
+
+#include <chrono>
+
+#include <ompl/util/Exception.h>
+
+#include "detail/GroupedSearch.h"
+#include "detail/PlanningContext.h"
+
+namespace ompl_pushr
+{
+    CLCBSSearch::CLCBSSearch(MultiRobotProblem problem, CLCBSParameters parameters)
+      : problem_(std::move(problem)), parameters_(parameters)
+    {
+        detail::checkProblem(problem_, "CLCBSSearch");
+        const std::string invalid = parameters_.validate();
+        if (!invalid.empty())
+            throw ompl::Exception("CLCBSSearch", invalid);
+    }
+
+    CLCBSSearch::~CLCBSSearch() = default;
+
+    MultiRobotSolution CLCBSSearch::solve(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        const auto begin = std::chrono::steady_clock::now();
+        detail::PlanningContext context(problem_, parameters_, "CLCBSSearch");
+        // Batches keep robots whose start lies on another's goal ahead of it and merge a batch that
+        // finds no way through the fixed robots with its neighbour.
+        MultiRobotSolution solution = detail::runGroupedSearch(
+            context, context.planningGroups(parameters_.batchSize, true), parameters_.batchSize > 0, ptc, reason_);
+        solution.runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        return solution;
+    }
+
+    MultiRobotSolution CLCBSSearch::solve(double timeLimit)
+    {
+        return solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
+    }
+}  // namespace ompl_pushr

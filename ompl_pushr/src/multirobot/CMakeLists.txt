@@ -1,0 +1,24 @@
+ompl_pushr_add_library(multirobot
+    INCLUDE_DIR ${OMPL_PUSHR_CORE_INCLUDE_DIR}
+    SOURCES
+        CLCBSParameters.cpp
+        CLCBSSearch.cpp
+        PrioritizedSearch.cpp
+        MultiRobotStateSpace.cpp
+        MultiRobotValidityChecker.cpp
+        MultiRobotMotionValidator.cpp
+        MultiRobotGoal.cpp
+        MultiRobotSetup.cpp
+        MultiRobotPlanner.cpp
+        CLCBS.cpp
+        PrioritizedPlanner.cpp
+        detail/StaticObstacleIndex.cpp
+        detail/HolonomicHeuristic.cpp
+        detail/SpaceTimeAStar.cpp
+        detail/PlanningContext.cpp
+        detail/ConstraintTreeSearch.cpp
+        detail/GroupedSearch.cpp
+    DEPENDS
+        ompl_pushr::plan
+        ompl_pushr::validity
+        ompl_pushr::state_spaces)

@@ -1,0 +1,35 @@
+#include "ompl_pushr/multirobot/PrioritizedSearch.h"
+
+#include <chrono>
+
+#include <ompl/util/Exception.h>
+
+#include "detail/GroupedSearch.h"
+#include "detail/PlanningContext.h"
+
+namespace ompl_pushr
+{
+    PrioritizedSearch::PrioritizedSearch(MultiRobotProblem problem, CLCBSParameters parameters)
+      : problem_(std::move(problem)), parameters_(parameters)
+    {
+        detail::checkProblem(problem_, "PrioritizedSearch");
+        const std::string invalid = parameters_.validate();
+        if (!invalid.empty())
+            throw ompl::Exception("PrioritizedSearch", invalid);
+    }
+
+    MultiRobotSolution PrioritizedSearch::solve(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        const auto begin = std::chrono::steady_clock::now();
+        detail::PlanningContext context(problem_, parameters_, "PrioritizedSearch");
+        MultiRobotSolution solution =
+            detail::runGroupedSearch(context, context.planningGroups(1, false), false, ptc, reason_);
+        solution.runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        return solution;
+    }
+
+    MultiRobotSolution PrioritizedSearch::solve(double timeLimit)
+    {
+        return solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
+    }
+}  // namespace ompl_pushr

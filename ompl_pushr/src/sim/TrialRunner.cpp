@@ -1,0 +1,235 @@
+#include "ompl_pushr/sim/TrialRunner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include <ompl/util/Console.h>
+
+#include "ompl_pushr/control/TrackingMPC.h"
+#include "ompl_pushr/state_spaces/StablePushing.h"
+
+namespace ompl_pushr
+{
+    namespace
+    {
+        void require(bool ok, const std::string &message)
+        {
+            if (!ok)
+                throw std::invalid_argument("TrialRunner: " + message);
+        }
+    }  // namespace
+
+    TrialRunner::TrialRunner(std::vector<Trajectory> plans, std::vector<Block> blocks, Environment environment,
+                             TrialOptions options)
+        : plans_(std::move(plans)),
+          blocks_(std::move(blocks)),
+          environment_(std::move(environment)),
+          options_(std::move(options))
+    {
+        require(!plans_.empty(), "there are no plans");
+        for (std::size_t i = 0; i < plans_.size(); ++i)
+            require(!plans_[i].empty(), "the plan of robot " + std::to_string(i) + " is empty");
+        require(options_.actuation.size() <= 1 || options_.actuation.size() == plans_.size(),
+                "give one actuation error per robot, one for all, or none");
+        require(std::isfinite(options_.goalTolerance) && options_.goalTolerance > 0.0,
+                "goalTolerance must be finite and positive");
+        require(std::isfinite(options_.timeLimit) && options_.timeLimit >= 0.0,
+                "timeLimit must be finite and non-negative");
+        require(std::isfinite(options_.timeSlack) && options_.timeSlack >= 0.0,
+                "timeSlack must be finite and non-negative");
+        warnIfPushesCannotHold();
+        freeLibrary_ = TrackingMPC::makeLibrary(options_.mpc, false);
+        pushLibrary_ = TrackingMPC::makeLibrary(options_.mpc, true);
+        // Fails early on malformed plans rather than inside a trial.
+        TrackingMPC probe(options_.mpc, environment_, freeLibrary_, pushLibrary_);
+        for (const Trajectory &plan : plans_)
+            probe.setPlan(plan);
+    }
+
+    void TrialRunner::warnIfPushesCannotHold() const
+    {
+        const SimulatorParameters &simulator = options_.simulator;
+        const double bumperToFrontAxle = simulator.carBody.front - simulator.wheelbase;
+        if (blocks_.empty() || !(bumperToFrontAxle >= 0.0))
+            return;
+        double offset = 0.0;
+        for (const ActuationError &error : options_.actuation)
+            offset = std::max(offset, std::fabs(error.steeringOffset));
+        for (const Block &block : blocks_)
+        {
+            StablePushing::Parameters physics;
+            physics.bumperFriction = simulator.bumperFriction;
+            physics.blockSize = block.size;
+            physics.contactHalfWidth = 0.5 * block.size;
+            physics.wheelbase = simulator.wheelbase;
+            physics.bumperToFrontAxle = bumperToFrontAxle;
+            physics.pressure = simulator.pressure;
+            if (!(physics.bumperFriction > 0.0) || !(block.size > 0.0))
+                continue;
+            const double limit = StablePushing(physics).steeringLimit();
+            if (options_.mpc.pushSteeringLimit + offset >= limit)
+            {
+                OMPL_WARN(
+                    "TrialRunner: the MPC may steer %.3f rad while pushing (limit %.3f + offset %.3f), beyond "
+                    "the %.3f rad the simulated contact holds a %.2f m block at: blocks may be lost",
+                    options_.mpc.pushSteeringLimit + offset, options_.mpc.pushSteeringLimit, offset, limit, block.size);
+                return;
+            }
+        }
+    }
+
+    std::vector<Pose2> TrialRunner::planStarts() const
+    {
+        std::vector<Pose2> starts;
+        for (const Trajectory &plan : plans_)
+            starts.push_back(plan.front().pose);
+        return starts;
+    }
+
+    double TrialRunner::planEndTime() const
+    {
+        double end = 0.0;
+        for (const Trajectory &plan : plans_)
+            end = std::max(end, plan.back().time);
+        return end;
+    }
+
+    TrialMetrics TrialRunner::run(std::uint64_t seed) const
+    {
+        return run(planStarts(), seed);
+    }
+
+    TrialMetrics TrialRunner::run(const std::vector<Pose2> &starts, std::uint64_t seed) const
+    {
+        require(starts.size() == plans_.size(), "give one start per plan");
+        const std::size_t robots = plans_.size();
+
+        Simulator simulator(options_.simulator, seed);
+        simulator.setObstacles(environment_);
+        std::vector<TrackingMPC> controllers;
+        controllers.reserve(robots);
+        for (std::size_t i = 0; i < robots; ++i)
+        {
+            const ActuationError error = options_.actuation.empty()       ? ActuationError{}
+                                         : options_.actuation.size() == 1 ? options_.actuation.front()
+                                                                          : options_.actuation[i];
+            simulator.addCar(starts[i], error);
+            controllers.emplace_back(options_.mpc, environment_, freeLibrary_, pushLibrary_);
+            controllers.back().setPlan(plans_[i]);
+        }
+        for (const Block &block : blocks_)
+            simulator.addBlock(block.start, block.size);
+
+        TrialMetrics metrics;
+        metrics.maxOffPlanDistance.assign(robots, 0.0);
+        metrics.blockArrivalTimes.assign(blocks_.size(), std::numeric_limits<double>::quiet_NaN());
+        auto recordTrace = [&]()
+        {
+            if (!options_.recordTrace)
+                return;
+            metrics.trace.times.push_back(simulator.time());
+            std::vector<Pose2> cars, blocks;
+            for (std::size_t i = 0; i < robots; ++i)
+                cars.push_back(simulator.carPose(i));
+            for (std::size_t j = 0; j < blocks_.size(); ++j)
+                blocks.push_back(simulator.blockPose(j));
+            metrics.trace.carPoses.push_back(std::move(cars));
+            metrics.trace.blockPoses.push_back(std::move(blocks));
+        };
+        // A block arrives at the end of the control period in which it entered its goal region to stay.
+        auto updateArrivals = [&]()
+        {
+            for (std::size_t j = 0; j < blocks_.size(); ++j)
+            {
+                const bool inGoal = distanceXY(simulator.blockPose(j), blocks_[j].goal) <= options_.goalTolerance;
+                if (!inGoal)
+                    metrics.blockArrivalTimes[j] = std::numeric_limits<double>::quiet_NaN();
+                else if (std::isnan(metrics.blockArrivalTimes[j]))
+                    metrics.blockArrivalTimes[j] = simulator.time();
+            }
+        };
+        recordTrace();
+        updateArrivals();
+
+        const double timeLimit = options_.timeLimit > 0.0 ? options_.timeLimit : planEndTime() + options_.timeSlack;
+        std::vector<std::vector<OtherRobotState>> others(robots, std::vector<OtherRobotState>(robots - 1));
+        std::vector<CarControl> commands(robots);
+        bool allFinished = false;
+        while (simulator.time() < timeLimit - 1e-9)
+        {
+            for (std::size_t i = 0; i < robots; ++i)
+            {
+                std::size_t k = 0;
+                for (std::size_t o = 0; o < robots; ++o)
+                    if (o != i)
+                        others[i][k++] = {simulator.carPose(o), simulator.appliedControl(o).speed};
+            }
+            allFinished = true;
+            for (std::size_t i = 0; i < robots; ++i)
+            {
+                commands[i] = controllers[i].computeControl(simulator.carPose(i), simulator.time(), others[i]);
+                const TrackingStatus &status = controllers[i].getStatus();
+                if (status.state == TrackingState::Tracking)
+                    metrics.maxOffPlanDistance[i] = std::max(metrics.maxOffPlanDistance[i], status.offPlanDistance);
+                allFinished = allFinished && controllers[i].isFinished();
+            }
+            // Done once every robot has finished and no delayed command still moves a car.
+            bool stillMoving = false;
+            for (std::size_t i = 0; i < robots; ++i)
+                stillMoving = stillMoving || simulator.appliedControl(i).speed != 0.0;
+            if (allFinished && !stillMoving)
+                break;
+            simulator.step(commands);
+            recordTrace();
+            updateArrivals();
+            if (simulator.hasCollision())
+                break;
+        }
+
+        metrics.collision = simulator.hasCollision();
+        metrics.firstCollision = simulator.collision();
+        metrics.timeout = !metrics.collision && !allFinished;
+        metrics.duration = simulator.time();
+        metrics.minDistance = simulator.minCarDistance();
+        metrics.unresolvedContacts = simulator.unresolvedContacts();
+        bool allArrived = true;
+        double lastArrival = 0.0;
+        for (std::size_t j = 0; j < blocks_.size(); ++j)
+        {
+            metrics.blockErrors.push_back(distanceXY(simulator.blockPose(j), blocks_[j].goal));
+            allArrived = allArrived && !std::isnan(metrics.blockArrivalTimes[j]);
+            if (!std::isnan(metrics.blockArrivalTimes[j]))
+                lastArrival = std::max(lastArrival, metrics.blockArrivalTimes[j]);
+        }
+        metrics.makespan = allArrived ? lastArrival : std::numeric_limits<double>::quiet_NaN();
+        metrics.success = allArrived && !metrics.collision;
+        for (std::size_t i = 0; i < robots; ++i)
+            metrics.finalCarPoses.push_back(simulator.carPose(i));
+        for (std::size_t j = 0; j < blocks_.size(); ++j)
+            metrics.finalBlockPoses.push_back(simulator.blockPose(j));
+        return metrics;
+    }
+
+    std::vector<Pose2> perturbStarts(const std::vector<Pose2> &starts, double radius, double yawRange,
+                                     std::uint64_t seed)
+    {
+        if (!(radius >= 0.0) || !(yawRange >= 0.0) || !std::isfinite(radius) || !std::isfinite(yawRange))
+            throw std::invalid_argument("perturbStarts: radius and yawRange must be finite and non-negative");
+        std::mt19937_64 random(seed);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        std::vector<Pose2> perturbed;
+        for (const Pose2 &start : starts)
+        {
+            // sqrt of a uniform draw spreads the points uniformly over the disc's area.
+            const double distance = radius * std::sqrt(unit(random));
+            const double direction = 2.0 * M_PI * unit(random);
+            const double turn = yawRange * (2.0 * unit(random) - 1.0);
+            perturbed.push_back({start.x + distance * std::cos(direction), start.y + distance * std::sin(direction),
+                                 normalizeAngle(start.yaw + turn)});
+        }
+        return perturbed;
+    }
+}  // namespace ompl_pushr

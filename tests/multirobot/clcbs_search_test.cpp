@@ -1,0 +1,376 @@
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <queue>
+#include <tuple>
+
+#include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+
+#include "MultiRobotTestProblems.h"
+#include "ompl_pushr/multirobot/CLCBSSearch.h"
+#include "ompl_pushr/multirobot/PrioritizedSearch.h"
+
+using namespace ompl_pushr;
+
+namespace
+{
+    class CLCBSSearchTest : public ::testing::Test
+    {
+    protected:
+        void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+    };
+
+    /* ---------------------------------------------------------------------------------------------
+       Single-robot optimality against a uniform-cost search over the same primitives, written here
+       from scratch: poses by the circle-centre construction, collisions by dense sampling. */
+
+    struct Primitive
+    {
+        int turn;  // +1 left, 0 straight, -1 right
+        int gear;  // +1 forward, -1 reverse
+    };
+
+    Pose2 drive(const Pose2 &from, const Primitive &primitive, double radius, double length)
+    {
+        if (primitive.turn == 0)
+            return {from.x + primitive.gear * length * std::cos(from.yaw),
+                    from.y + primitive.gear * length * std::sin(from.yaw), from.yaw};
+        // Rotation about the turning centre, which sits `radius` to the side of the turn.
+        const double signedRadius = radius / primitive.turn;
+        const double yaw = from.yaw + primitive.turn * primitive.gear * length / radius;
+        return {from.x + signedRadius * (std::sin(yaw) - std::sin(from.yaw)),
+                from.y - signedRadius * (std::cos(yaw) - std::cos(from.yaw)), normalizeAngle(yaw)};
+    }
+
+    std::vector<Primitive> primitivesOf(const RobotModel &robot)
+    {
+        std::vector<Primitive> primitives{{0, 1}, {1, 1}, {-1, 1}};
+        if (robot.allowReverse)
+            primitives.insert(primitives.end(), {{0, -1}, {1, -1}, {-1, -1}});
+        return primitives;
+    }
+
+    bool primitiveCollides(const MultiRobotProblem &problem, const Pose2 &from, const Primitive &primitive)
+    {
+        const RobotModel &robot = problem.robots[0];
+        constexpr int kSamples = 200;
+        for (int k = 1; k <= kSamples; ++k)
+        {
+            const Pose2 pose = drive(from, primitive, robot.minTurningRadius(), problem.stepLength() * k / kSamples);
+            if (footprintCollides(robot.footprint, pose, problem.environment))
+                return true;
+        }
+        return false;
+    }
+
+    /** Cheapest cost of a primitive sequence from the start to the goal (CL-CBS's costs with the
+        hard-turning and direction-change penalties at 1, so the cost of a step does not depend on the
+        one before). */
+    double uniformCostSearch(const MultiRobotProblem &problem, const CLCBSParameters &parameters)
+    {
+        const RobotModel &robot = problem.robots[0];
+        const double step = problem.stepLength();
+        const auto key = [](const Pose2 &pose)
+        {
+            return std::make_tuple(std::llround(pose.x * 1e6), std::llround(pose.y * 1e6),
+                                   std::llround(normalizeAngle(pose.yaw) * 1e6));
+        };
+        using Entry = std::pair<double, Pose2>;
+        auto later = [](const Entry &a, const Entry &b) { return a.first > b.first; };
+        std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
+        std::map<std::tuple<long long, long long, long long>, double> best;
+        open.push({0.0, problem.starts[0]});
+        best[key(problem.starts[0])] = 0.0;
+        while (!open.empty())
+        {
+            const auto [cost, pose] = open.top();
+            open.pop();
+            if (cost > best[key(pose)])
+                continue;
+            if (distanceXY(pose, problem.goals[0]) <= 1e-6 &&
+                std::abs(angleDifference(pose.yaw, problem.goals[0].yaw)) <= 1e-6)
+                return cost;
+            for (const Primitive &primitive : primitivesOf(robot))
+            {
+                if (primitiveCollides(problem, pose, primitive))
+                    continue;
+                const Pose2 next = drive(pose, primitive, robot.minTurningRadius(), step);
+                const double nextCost = cost + step * (primitive.turn != 0 ? parameters.penaltyTurning : 1.0) *
+                                                   (primitive.gear < 0 ? parameters.penaltyReversing : 1.0);
+                auto [slot, inserted] = best.try_emplace(key(next), nextCost);
+                if (inserted || nextCost < slot->second - 1e-12)
+                {
+                    slot->second = nextCost;
+                    open.push({nextCost, next});
+                }
+            }
+        }
+        return INFINITY;
+    }
+
+    /** A 6 x 6 m world of one small car with radius 1 m and 0.5 m steps (0.5 rad per arc step), the
+        goal reached from the start by \e sequence. */
+    MultiRobotProblem tinyProblem(bool allowReverse, const std::vector<Primitive> &sequence,
+                                  std::vector<Circle> obstacles = {})
+    {
+        MultiRobotProblem problem;
+        problem.environment.bounds = {0.0, 0.0, 6.0, 6.0};
+        problem.environment.boundsMargin = 0.0;
+        problem.environment.circleObstacles = std::move(obstacles);
+        RobotModel robot;
+        robot.wheelbase = 1.0;
+        robot.maxSteering = M_PI / 4.0;  // radius 1 m
+        robot.allowReverse = allowReverse;
+        robot.footprint = {0.3, 0.1, 0.15};
+        problem.robots = {robot};
+        problem.speed = 0.5;
+        problem.stepDuration = 1.0;
+        problem.goalPositionTolerance = 1e-6;
+        problem.goalYawTolerance = 1e-6;
+        const Pose2 start{1.5, 3.0, 0.0};
+        Pose2 goal = start;
+        for (const Primitive &primitive : sequence)
+            goal = drive(goal, primitive, robot.minTurningRadius(), problem.stepLength());
+        problem.starts = {start};
+        problem.goals = {goal};
+        return problem;
+    }
+
+    /** Exact search settings: weight 1, no analytic shot, closed-set cells far below the lattice
+        spacing, Reeds-Shepp / Dubins term everywhere, near-exact sweeps. */
+    CLCBSParameters exactParameters()
+    {
+        CLCBSParameters parameters;
+        parameters.heuristicWeight = 1.0;
+        parameters.penaltyTurning = 1.5;
+        parameters.penaltyReversing = 2.0;
+        parameters.penaltyHardTurning = 1.0;
+        parameters.penaltyDirectionChange = 1.0;
+        parameters.analyticExpansionFactor = 0.0;
+        parameters.closedSetXYResolution = 1e-5;
+        parameters.closedSetYawResolution = 1e-5;
+        parameters.steeringHeuristicRange = INFINITY;
+        parameters.sweepTolerance = 1e-4;
+        return parameters;
+    }
+
+    void expectOptimal(const MultiRobotProblem &problem)
+    {
+        const CLCBSParameters parameters = exactParameters();
+        const double optimum = uniformCostSearch(problem, parameters);
+        ASSERT_TRUE(std::isfinite(optimum));
+        MultiRobotSolution solution = CLCBSSearch(problem, parameters).solve(30.0);
+        ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
+        EXPECT_NEAR(solution.cost, optimum, 1e-9);
+        const PlanValidationReport report = validatePlan(problem, solution.trajectories);
+        EXPECT_TRUE(report.valid) << test::describe(report);
+    }
+}  // namespace
+
+TEST_F(CLCBSSearchTest, SingleRobotMatchesUniformCostSearchInFreeSpace)
+{
+    expectOptimal(tinyProblem(true, {{1, 1}, {1, 1}, {1, 1}, {0, 1}, {0, 1}}));
+}
+
+TEST_F(CLCBSSearchTest, SingleRobotMatchesUniformCostSearchAroundAnObstacle)
+{
+    // Straight ahead, but a disc sits on the straight line.
+    expectOptimal(tinyProblem(true, {{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}}, {{3.0, 3.0, 0.3}}));
+}
+
+TEST_F(CLCBSSearchTest, SingleRobotMatchesUniformCostSearchBackingUp)
+{
+    // Two steps back and a turn: cheaper in reverse (x2) than looping round forwards.
+    expectOptimal(tinyProblem(true, {{0, -1}, {0, -1}, {1, -1}}));
+}
+
+TEST_F(CLCBSSearchTest, ForwardOnlyRobotMatchesUniformCostSearch)
+{
+    expectOptimal(tinyProblem(false, {{1, 1}, {1, 1}, {1, 1}, {1, 1}, {0, 1}, {-1, 1}, {-1, 1}}));
+}
+
+TEST_F(CLCBSSearchTest, HeadOnSwapOfTwoCarsIsSolvedAndValid)
+{
+    MultiRobotProblem problem = test::mushrArena({{1.0, 3.0, 0.0}, {3.0, 3.0, -M_PI}}, {{3.0, 3.0, 0.0}, {1.0, 3.0, -M_PI}});
+    MultiRobotSolution solution = CLCBSSearch(problem).solve(30.0);
+    ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
+    EXPECT_GE(solution.conflicts, 1u);  // the straight paths collide head-on
+    const PlanValidationReport report = validatePlan(problem, solution.trajectories);
+    EXPECT_TRUE(report.valid) << test::describe(report);
+    EXPECT_EQ(test::overlapsAtInstants(problem, solution.trajectories), 0u);
+    // One point per step, common clock, everyone parked at the end.
+    ASSERT_EQ(solution.trajectories.size(), 2u);
+    EXPECT_EQ(solution.trajectories[0].size(), solution.trajectories[1].size());
+    EXPECT_NEAR(solution.trajectories[0].back().time, solution.makespan, 1e-9);
+    EXPECT_EQ(solution.trajectories[1].back().direction, Direction::Stopped);
+}
+
+TEST_F(CLCBSSearchTest, CrossingsOfThreeAndFourCarsAreSolvedAndValid)
+{
+    for (const int robots : {3, 4})
+    {
+        MultiRobotProblem problem = test::crossing(robots, 1.5);
+        MultiRobotSolution solution = CLCBSSearch(problem).solve(60.0);
+        ASSERT_EQ(solution.status, PlanningStatus::Solved) << robots << " robots: " << solution.message;
+        const PlanValidationReport report = validatePlan(problem, solution.trajectories);
+        EXPECT_TRUE(report.valid) << robots << " robots: " << test::describe(report);
+        EXPECT_EQ(test::overlapsAtInstants(problem, solution.trajectories), 0u);
+        EXPECT_GT(solution.flowtime, 0.0);
+        EXPECT_LE(solution.makespan * robots, solution.flowtime * robots);
+    }
+}
+
+TEST_F(CLCBSSearchTest, InstantOnlyConflictsStillGiveOverlapFreeInstants)
+{
+    MultiRobotProblem problem = test::crossing(3, 1.5);
+    CLCBSParameters parameters;
+    parameters.checkBetweenSteps = false;
+    MultiRobotSolution solution = CLCBSSearch(problem, parameters).solve(60.0);
+    ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
+    EXPECT_EQ(test::overlapsAtInstants(problem, solution.trajectories), 0u);
+}
+
+TEST_F(CLCBSSearchTest, MixedTeamKeepsEachRobotsLimits)
+{
+    // Robot 0 pushes: a tighter steering limit, longer footprint, no reverse; robot 1 may reverse.
+    MultiRobotProblem problem = test::mushrArena({{1.0, 2.0, 0.0}, {3.0, 4.0, -M_PI}}, {{3.0, 4.0, 0.0}, {1.0, 2.0, -M_PI}});
+    problem.robots[0].maxSteering = kPaperPushSteeringLimit;
+    problem.robots[0].footprint = Footprint::mushrCarrying();
+    problem.robots[1].allowReverse = true;
+    MultiRobotSolution solution = CLCBSSearch(problem).solve(60.0);
+    ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
+    for (const TrajectoryPoint &point : solution.trajectories[0])
+        EXPECT_NE(point.direction, Direction::Reverse);
+    const PlanValidationReport report = validatePlan(problem, solution.trajectories);
+    EXPECT_TRUE(report.valid) << test::describe(report);
+}
+
+TEST_F(CLCBSSearchTest, InfeasibleProblemsAreReportedNotSearched)
+{
+    const auto expectInfeasible = [](const MultiRobotProblem &problem, InfeasibilityReason reason)
+    {
+        CLCBSSearch search(problem);
+        // A generous limit: a search that does not detect the infeasibility would time out instead.
+        MultiRobotSolution solution = search.solve(20.0);
+        EXPECT_EQ(solution.status, PlanningStatus::Infeasible) << solution.message;
+        EXPECT_EQ(search.infeasibilityReason(), reason) << solution.message;
+        EXPECT_FALSE(solution.message.empty());
+    };
+    const MultiRobotProblem base = test::mushrArena({{1.0, 1.0, 0.0}, {1.0, 5.0, 0.0}}, {{3.0, 1.0, 0.0}, {3.0, 5.0, 0.0}});
+
+    MultiRobotProblem startInCollision = base;
+    startInCollision.environment.circleObstacles.push_back({1.1, 1.0, 0.1});
+    expectInfeasible(startInCollision, InfeasibilityReason::InvalidStart);
+
+    MultiRobotProblem overlappingGoals = base;
+    overlappingGoals.goals[1] = {3.1, 1.1, 0.2};
+    expectInfeasible(overlappingGoals, InfeasibilityReason::InvalidGoal);
+
+    MultiRobotProblem goalOutside = base;
+    goalOutside.goals[0] = {5.0, 1.0, 0.0};
+    expectInfeasible(goalOutside, InfeasibilityReason::InvalidGoal);
+
+    MultiRobotProblem overlappingStarts = base;
+    overlappingStarts.starts[1] = {1.2, 1.1, 0.0};
+    expectInfeasible(overlappingStarts, InfeasibilityReason::InvalidStart);
+
+    // A wall of boxes across the arena separates robot 0 from its goal.
+    MultiRobotProblem walledOff = base;
+    walledOff.environment.boxObstacles.push_back({2.0, 3.0, 0.0, 0.2, 3.5});
+    expectInfeasible(walledOff, InfeasibilityReason::Unreachable);
+}
+
+TEST_F(CLCBSSearchTest, TimeLimitIsHonoured)
+{
+    // Ten cars crossing the centre of a small arena: far more conflicts than a second allows.
+    MultiRobotProblem problem = test::crossing(10, 1.8);
+    problem.environment.bounds = {-0.5, 0.5, 4.5, 5.5};
+    for (const double limit : {0.5, 1.5})
+    {
+        const auto begin = std::chrono::steady_clock::now();
+        MultiRobotSolution solution = CLCBSSearch(problem).solve(limit);
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        EXPECT_EQ(solution.status, PlanningStatus::Timeout) << solution.message;
+        EXPECT_LE(elapsed, 1.1 * limit + 0.1);
+    }
+}
+
+TEST_F(CLCBSSearchTest, SameInputGivesTheSamePlan)
+{
+    MultiRobotProblem problem = test::crossing(4, 1.5);
+    MultiRobotSolution first = CLCBSSearch(problem).solve(60.0);
+    MultiRobotSolution second = CLCBSSearch(problem).solve(60.0);
+    ASSERT_EQ(first.status, PlanningStatus::Solved) << first.message;
+    ASSERT_EQ(second.status, PlanningStatus::Solved);
+    EXPECT_EQ(first.cost, second.cost);
+    EXPECT_EQ(first.highLevelExpansions, second.highLevelExpansions);
+    EXPECT_EQ(first.lowLevelExpansions, second.lowLevelExpansions);
+    ASSERT_EQ(first.trajectories.size(), second.trajectories.size());
+    for (std::size_t i = 0; i < first.trajectories.size(); ++i)
+    {
+        ASSERT_EQ(first.trajectories[i].size(), second.trajectories[i].size());
+        for (std::size_t k = 0; k < first.trajectories[i].size(); ++k)
+        {
+            EXPECT_EQ(first.trajectories[i][k].pose.x, second.trajectories[i][k].pose.x);
+            EXPECT_EQ(first.trajectories[i][k].pose.y, second.trajectories[i][k].pose.y);
+            EXPECT_EQ(first.trajectories[i][k].pose.yaw, second.trajectories[i][k].pose.yaw);
+        }
+    }
+}
+
+TEST_F(CLCBSSearchTest, BatchModeKeepsLaterBatchesClearOfParkedRobots)
+{
+    // The original's batch mode left 34 of 137 benchmark plans with car-car overlaps between batches.
+    for (const char *instance : {"map50by50/agents20/empty/map_50by50_obst0_agents20_ex0.yaml",
+                                 "map100by100/agents30/obstacle/map_100by100_obst50_agents30_ex3.yaml"})
+    {
+        const MultiRobotProblem problem = test::clcbsBenchmark(instance);
+        CLCBSParameters parameters = CLCBSParameters::originalBenchmark();
+        parameters.batchSize = 5;
+        MultiRobotSolution solution = CLCBSSearch(problem, parameters).solve(60.0);
+        ASSERT_EQ(solution.status, PlanningStatus::Solved) << instance << ": " << solution.message;
+        const PlanValidationReport report = validatePlan(problem, solution.trajectories);
+        EXPECT_TRUE(report.valid) << instance << ": " << test::describe(report);
+        EXPECT_EQ(test::overlapsAtInstants(problem, solution.trajectories), 0u);
+    }
+}
+
+TEST_F(CLCBSSearchTest, BatchModePlansARobotStartingOnAGoalFirst)
+{
+    // Robot 1 starts where robot 0 parks: in batches of one, robot 1 has to go first.
+    MultiRobotProblem problem = test::mushrArena({{1.0, 2.0, M_PI / 2}, {3.0, 4.0, 0.0}}, {{3.0, 4.0, 0.0}, {1.0, 2.0, M_PI / 2}});
+    problem.starts[1] = {3.0, 4.05, 0.0};
+    problem.goals[1] = {2.0, 1.0, 0.0};
+    CLCBSParameters parameters;
+    parameters.batchSize = 1;
+    MultiRobotSolution solution = CLCBSSearch(problem, parameters).solve(60.0);
+    ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
+    const PlanValidationReport report = validatePlan(problem, solution.trajectories);
+    EXPECT_TRUE(report.valid) << test::describe(report);
+}
+
+TEST_F(CLCBSSearchTest, PrioritizedSearchSolvesACrossing)
+{
+    MultiRobotProblem problem = test::crossing(3, 1.5);
+    PrioritizedSearch search(problem);
+    MultiRobotSolution solution = search.solve(60.0);
+    ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
+    EXPECT_EQ(solution.highLevelExpansions, 0u);  // no conflict resolution at all
+    const PlanValidationReport report = validatePlan(problem, solution.trajectories);
+    EXPECT_TRUE(report.valid) << test::describe(report);
+}
+
+TEST_F(CLCBSSearchTest, MalformedProblemsThrow)
+{
+    EXPECT_THROW(CLCBSSearch(MultiRobotProblem{}), ompl::Exception);
+    MultiRobotProblem problem = test::crossing(2, 1.5);
+    problem.goals.pop_back();
+    EXPECT_THROW(CLCBSSearch{problem}, ompl::Exception);
+    problem = test::crossing(2, 1.5);
+    problem.starts[0].x = NAN;
+    EXPECT_THROW(CLCBSSearch{problem}, ompl::Exception);
+    CLCBSParameters parameters;
+    parameters.penaltyTurning = 0.0;
+    EXPECT_THROW(CLCBSSearch(test::crossing(2, 1.5), parameters), ompl::Exception);
+}

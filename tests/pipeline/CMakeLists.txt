@@ -1,0 +1,9 @@
+if(TARGET ompl_pushr::pipeline)
+    ompl_pushr_add_test(pipeline_tests
+        SOURCES
+            pipeline_test.cpp
+        DEPENDS
+            ompl_pushr::pipeline ompl_pushr::io
+        LABELS pipeline
+        TIMEOUT 600)
+endif()
