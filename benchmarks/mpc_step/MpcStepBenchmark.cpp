@@ -110,7 +110,9 @@ int main(int argc, char **argv)
     std::printf("median: %.1f us\n", quantile(0.5));
     std::printf("p99:    %.1f us\n", quantile(0.99));
     std::printf("mean:   %.1f us\n", mean);
-    std::printf("max:    %.1f us\n", sorted.back());
+    std::printf("p99.9:  %.1f us\n", quantile(0.999));
+    std::printf("max:    %.1f us (call %ld; on a shared machine the tail is mostly preemption)\n", sorted.back(),
+                static_cast<long>(std::max_element(microseconds.begin(), microseconds.end()) - microseconds.begin()));
     std::printf("target: < 1000 us per call -> %s\n", quantile(0.99) < 1000.0 ? "met" : "NOT met");
     return 0;
 }

@@ -74,8 +74,9 @@ int main(int argc, char **argv)
         {"ex9", "S3.c"}, {"ex3", "S4.a"}, {"ex6", "S4.b"}, {"ex8", "S4.c"}};
 
     std::printf("PuSHR planning time (assignment + CL-CBS + validation), best and median of the repetitions\n\n");
-    std::printf("| scenario | file | n | m | rounds | segments | status | valid | assignment [s] | planning best [s] "
-                "| planning median [s] | makespan [s] |\n");
+    std::printf(
+        "| scenario | file | n | m | rounds | segments | status | valid | assignment [s] | planning best [s] "
+        "| planning median [s] | makespan [s] |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     const PushrPlanner planner;
     bool allSolved = true;

@@ -163,7 +163,8 @@ TEST_F(PipelineCommands, BadScenarioExitsOneAndLeavesNoFile)
 
 TEST_F(PipelineCommands, UnwritableOutputIsAnInputError)
 {
-    const RunResult result = run({"plan", sharedScenario("ex1"), "-o", (directory_ / "no/such/dir/plan.json").string()});
+    const RunResult result =
+        run({"plan", sharedScenario("ex1"), "-o", (directory_ / "no/such/dir/plan.json").string()});
     EXPECT_EQ(result.exitCode, 1) << result.err;
     EXPECT_NE(result.err.find("cannot be written"), std::string::npos) << result.err;
 }
@@ -195,6 +196,17 @@ TEST_F(PipelineCommands, PlanningFailureExitsThreeAndLeavesNoFile)
         EXPECT_FALSE(fs::exists(plan));
         EXPECT_EQ(leftovers(), std::vector<std::string>{"walled.yaml"});
     }
+}
+
+TEST_F(PipelineCommands, TimeoutExitsThreeWithJsonStatus)
+{
+    const fs::path plan = directory_ / "plan.json";
+    const RunResult result =
+        run({"plan", sharedScenario("ex3"), "-o", plan.string(), "--time-limit", "1e-9", "--json"});
+    EXPECT_EQ(result.exitCode, 3) << result.err;
+    const nlohmann::json json = nlohmann::json::parse(result.out);
+    EXPECT_EQ(json["status"], "timeout");
+    EXPECT_FALSE(fs::exists(plan));
 }
 
 TEST_F(PipelineCommands, SimulateReportsThePapersMetrics)

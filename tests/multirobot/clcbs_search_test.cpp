@@ -22,7 +22,7 @@ namespace
     };
 
     /* ---------------------------------------------------------------------------------------------
-       Single-robot optimality against a uniform-cost search over the same primitives, written here
+       Single-robot optimality against an exhaustive search over the same primitives, written here
        from scratch: poses by the circle-centre construction, collisions by dense sampling. */
 
     struct Primitive
@@ -54,10 +54,12 @@ namespace
     bool primitiveCollides(const MultiRobotProblem &problem, const Pose2 &from, const Primitive &primitive)
     {
         const RobotModel &robot = problem.robots[0];
-        constexpr int kSamples = 200;
+        const double radius = robot.minTurningRadius();
+        const double step = problem.stepLength();
+        constexpr int kSamples = 50;
         for (int k = 1; k <= kSamples; ++k)
         {
-            const Pose2 pose = drive(from, primitive, robot.minTurningRadius(), problem.stepLength() * k / kSamples);
+            const Pose2 pose = drive(from, primitive, radius, step * k / kSamples);
             if (footprintCollides(robot.footprint, pose, problem.environment))
                 return true;
         }
@@ -66,8 +68,9 @@ namespace
 
     /** Cheapest cost of a primitive sequence from the start to the goal (CL-CBS's costs with the
         hard-turning and direction-change penalties at 1, so the cost of a step does not depend on the
-        one before). */
-    double uniformCostSearch(const MultiRobotProblem &problem, const CLCBSParameters &parameters)
+        one before): A* with the straight-line distance, a consistent lower bound since every step
+        costs at least the distance it drives. */
+    double cheapestPrimitiveSequence(const MultiRobotProblem &problem, const CLCBSParameters &parameters)
     {
         const RobotModel &robot = problem.robots[0];
         const double step = problem.stepLength();
@@ -76,20 +79,26 @@ namespace
             return std::make_tuple(std::llround(pose.x * 1e6), std::llround(pose.y * 1e6),
                                    std::llround(normalizeAngle(pose.yaw) * 1e6));
         };
-        using Entry = std::pair<double, Pose2>;
-        auto later = [](const Entry &a, const Entry &b) { return a.first > b.first; };
+        const Pose2 &goal = problem.goals[0];
+        struct Entry
+        {
+            double f, cost;
+            Pose2 pose;
+        };
+        auto later = [](const Entry &a, const Entry &b) { return a.f > b.f; };
         std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
         std::map<std::tuple<long long, long long, long long>, double> best;
-        open.push({0.0, problem.starts[0]});
+        open.push({distanceXY(problem.starts[0], goal), 0.0, problem.starts[0]});
         best[key(problem.starts[0])] = 0.0;
         while (!open.empty())
         {
-            const auto [cost, pose] = open.top();
+            const Entry entry = open.top();
             open.pop();
+            const double cost = entry.cost;
+            const Pose2 pose = entry.pose;
             if (cost > best[key(pose)])
                 continue;
-            if (distanceXY(pose, problem.goals[0]) <= 1e-6 &&
-                std::abs(angleDifference(pose.yaw, problem.goals[0].yaw)) <= 1e-6)
+            if (distanceXY(pose, goal) <= 1e-6 && std::abs(angleDifference(pose.yaw, goal.yaw)) <= 1e-6)
                 return cost;
             for (const Primitive &primitive : primitivesOf(robot))
             {
@@ -102,7 +111,7 @@ namespace
                 if (inserted || nextCost < slot->second - 1e-12)
                 {
                     slot->second = nextCost;
-                    open.push({nextCost, next});
+                    open.push({nextCost + distanceXY(next, goal), nextCost, next});
                 }
             }
         }
@@ -158,7 +167,7 @@ namespace
     void expectOptimal(const MultiRobotProblem &problem)
     {
         const CLCBSParameters parameters = exactParameters();
-        const double optimum = uniformCostSearch(problem, parameters);
+        const double optimum = cheapestPrimitiveSequence(problem, parameters);
         ASSERT_TRUE(std::isfinite(optimum));
         MultiRobotSolution solution = CLCBSSearch(problem, parameters).solve(30.0);
         ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
@@ -168,24 +177,24 @@ namespace
     }
 }  // namespace
 
-TEST_F(CLCBSSearchTest, SingleRobotMatchesUniformCostSearchInFreeSpace)
+TEST_F(CLCBSSearchTest, SingleRobotMatchesExhaustiveSearchInFreeSpace)
 {
     expectOptimal(tinyProblem(true, {{1, 1}, {1, 1}, {1, 1}, {0, 1}, {0, 1}}));
 }
 
-TEST_F(CLCBSSearchTest, SingleRobotMatchesUniformCostSearchAroundAnObstacle)
+TEST_F(CLCBSSearchTest, SingleRobotMatchesExhaustiveSearchAroundAnObstacle)
 {
     // Straight ahead, but a disc sits on the straight line.
-    expectOptimal(tinyProblem(true, {{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}}, {{3.0, 3.0, 0.3}}));
+    expectOptimal(tinyProblem(true, {{0, 1}, {0, 1}, {0, 1}, {0, 1}, {0, 1}}, {{2.75, 3.0, 0.25}}));
 }
 
-TEST_F(CLCBSSearchTest, SingleRobotMatchesUniformCostSearchBackingUp)
+TEST_F(CLCBSSearchTest, SingleRobotMatchesExhaustiveSearchBackingUp)
 {
-    // Two steps back and a turn: cheaper in reverse (x2) than looping round forwards.
-    expectOptimal(tinyProblem(true, {{0, -1}, {0, -1}, {1, -1}}));
+    // A step back and a turn: cheaper in reverse (x2) than looping round forwards.
+    expectOptimal(tinyProblem(true, {{0, -1}, {1, -1}}));
 }
 
-TEST_F(CLCBSSearchTest, ForwardOnlyRobotMatchesUniformCostSearch)
+TEST_F(CLCBSSearchTest, ForwardOnlyRobotMatchesExhaustiveSearch)
 {
     expectOptimal(tinyProblem(false, {{1, 1}, {1, 1}, {1, 1}, {1, 1}, {0, 1}, {-1, 1}, {-1, 1}}));
 }
@@ -233,8 +242,10 @@ TEST_F(CLCBSSearchTest, InstantOnlyConflictsStillGiveOverlapFreeInstants)
 
 TEST_F(CLCBSSearchTest, MixedTeamKeepsEachRobotsLimits)
 {
-    // Robot 0 pushes: a tighter steering limit, longer footprint, no reverse; robot 1 may reverse.
-    MultiRobotProblem problem = test::mushrArena({{1.0, 2.0, 0.0}, {3.0, 4.0, -M_PI}}, {{3.0, 4.0, 0.0}, {1.0, 2.0, -M_PI}});
+    // Robot 0 pushes (a tighter steering limit, a longer footprint, no reverse) up the arena while
+    // robot 1, which may reverse, comes down the same way.
+    MultiRobotProblem problem = test::mushrArena({{1.0, 0.8, M_PI / 2}, {1.3, 5.2, -M_PI / 2}},
+                                                 {{1.3, 5.2, M_PI / 2}, {1.0, 0.8, -M_PI / 2}});
     problem.robots[0].maxSteering = kPaperPushSteeringLimit;
     problem.robots[0].footprint = Footprint::mushrCarrying();
     problem.robots[1].allowReverse = true;

@@ -1,9 +1,6 @@
-if(TARGET ompl_pushr::pipeline)
-    ompl_pushr_add_test(pipeline_tests
-        SOURCES
-            pipeline_test.cpp
-        DEPENDS
-            ompl_pushr::pipeline ompl_pushr::io
-        LABELS pipeline
-        TIMEOUT 600)
-endif()
+ompl_pushr_add_test(pipeline_tests
+    SOURCES
+        pipeline_test.cpp
+    DEPENDS
+        ompl_pushr::pipeline ompl_pushr::io
+    LABELS pipeline)

@@ -3,6 +3,7 @@
 // trip, and one unperturbed simulated trial of it succeeds.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
 
+#include "ompl_pushr/io/InputError.h"
 #include "ompl_pushr/io/PlanJson.h"
 #include "ompl_pushr/io/PlanSvg.h"
 #include "ompl_pushr/io/ScenarioLoader.h"
@@ -64,7 +66,8 @@ namespace
 
     bool moves(const Trajectory &trajectory)
     {
-        return std::any_of(trajectory.begin(), trajectory.end(), [&](const TrajectoryPoint &point)
+        return std::any_of(trajectory.begin(), trajectory.end(),
+                           [&](const TrajectoryPoint &point)
                            { return distanceXY(point.pose, trajectory.front().pose) > 1e-9; });
     }
 }  // namespace
@@ -103,9 +106,8 @@ TEST_P(PlannedScenarios, PushingRobotsEndWithTheirBlockOnTheGoal)
             continue;
         const Block &last = s.blocks[p.blocksOfRobot[i].back()];
         // The block centre is front + size/2 + gap ahead of the rear axle at the end of the last push.
-        const Pose2 carried = offsetAlongHeading(p.trajectories[i].back().pose, parameters.carFootprint.front +
-                                                                                    0.5 * last.size +
-                                                                                    parameters.contactGap);
+        const Pose2 carried = offsetAlongHeading(
+            p.trajectories[i].back().pose, parameters.carFootprint.front + 0.5 * last.size + parameters.contactGap);
         EXPECT_LT(distanceXY(carried, last.goal), 0.01) << "robot " << i;
     }
 }
@@ -160,16 +162,16 @@ TEST_P(PlannedScenarios, BlocksNeverOverlapARobotThatIsNotCarryingThem)
                 const bool carriedNow = pushing && pusher != taskOf.end();
                 bool delivered = false;
                 for (unsigned r = 0; r < segment.round; ++r)
-                    delivered = delivered || std::find(p.rounds[r].begin(), p.rounds[r].end(),
-                                                       static_cast<int>(b)) != p.rounds[r].end();
+                    delivered = delivered || std::find(p.rounds[r].begin(), p.rounds[r].end(), static_cast<int>(b)) !=
+                                                 p.rounds[r].end();
                 Pose2 blockPose = delivered ? s.blocks[b].goal : s.blocks[b].start;
                 std::ptrdiff_t carrier = -1;
                 if (carriedNow)
                 {
                     carrier = pusher - taskOf.begin();
-                    blockPose = offsetAlongHeading(poseAtTime(p.trajectories[carrier], t),
-                                                   parameters.carFootprint.front + 0.5 * s.blocks[b].size +
-                                                       parameters.contactGap);
+                    blockPose = offsetAlongHeading(
+                        poseAtTime(p.trajectories[carrier], t),
+                        parameters.carFootprint.front + 0.5 * s.blocks[b].size + parameters.contactGap);
                 }
                 const OrientedBox box{blockPose.x, blockPose.y, blockPose.yaw, 0.5 * s.blocks[b].size,
                                       0.5 * s.blocks[b].size};
@@ -210,6 +212,26 @@ TEST_P(PlannedScenarios, JsonRoundTripKeepsAValidPlan)
     const std::string svg = renderPlanSvg(scenario(), p);
     for (const Robot &robot : scenario().robots)
         EXPECT_NE(svg.find(">" + robot.name + "<"), std::string::npos);
+}
+
+TEST_P(PlannedScenarios, ValidationCatchesATamperedPlan)
+{
+    const Plan &p = plan();
+    ASSERT_TRUE(p.solved()) << p.message;
+    // A robot that jumps sideways mid-plan.
+    Plan jumped = p;
+    Trajectory &trajectory = jumped.trajectories.front();
+    trajectory[trajectory.size() / 2].pose.x += 0.3;
+    EXPECT_FALSE(validatePlan(jumped).valid);
+    // A robot that starts the second segment early: its segment no longer starts where the first ended.
+    Plan early = p;
+    early.segments[1].startTime -= 0.5;
+    early.segments[0].duration -= 0.5;
+    EXPECT_FALSE(validatePlan(early).valid);
+    // A plan that ends before its makespan.
+    Plan truncated = p;
+    truncated.makespan += 1.0;
+    EXPECT_FALSE(validatePlan(truncated).valid);
 }
 
 TEST_P(PlannedScenarios, OneUnperturbedSimulatedTrialSucceeds)
@@ -261,8 +283,8 @@ TEST(PushrPlanner, FewerRobotsThanBlocksPlansTwoRoundsWithABackOff)
     ASSERT_TRUE(plan.solved()) << plan.message;
     ASSERT_EQ(plan.rounds.size(), 2u);
     EXPECT_EQ(plan.segments.size(), 8u);
-    // The robot with a second block leaves the first one in reverse, labelled as back-off, and only the
-    // later rounds' approaches may reverse.
+    // The robot with a second block leaves the first one in reverse, labelled as back-off; reverse is
+    // used in the later rounds' approaches only.
     bool backedOff = false;
     for (std::size_t i = 0; i < plan.robotCount(); ++i)
         for (const TrajectoryPoint &point : plan.trajectories[i])
@@ -271,9 +293,15 @@ TEST(PushrPlanner, FewerRobotsThanBlocksPlansTwoRoundsWithABackOff)
             {
                 backedOff = true;
                 EXPECT_GE(plan.blocksOfRobot[i].size(), 2u);
+                EXPECT_EQ(point.direction, Direction::Reverse);
             }
             if (point.direction == Direction::Reverse)
-                EXPECT_EQ(point.phase, Phase::BackOff);
+            {
+                const PlanSegment &second = plan.segments[4];
+                ASSERT_EQ(second.kind, SegmentKind::Approach);
+                EXPECT_GE(point.time, second.startTime - 1e-9);
+                EXPECT_LT(point.time, second.endTime());
+            }
         }
     EXPECT_TRUE(backedOff);
     for (const PlanSegment &segment : plan.segments)
@@ -345,6 +373,55 @@ TEST(PushrPlanner, ImpossibleGoalEndsInfeasibleWithAReason)
     EXPECT_EQ(given.status, PlanningStatus::Infeasible);
     EXPECT_NE(given.message.find("round 1 approach: CL-CBS"), std::string::npos) << given.message;
     EXPECT_TRUE(given.segments.empty());
+}
+
+TEST(PushrPlanner, HonoursTheTimeLimitAndTheTerminationCondition)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const Scenario scenario = loadScenario(scenarioPath("ex3"));
+    PushrPlannerParameters parameters;
+    parameters.totalTimeLimit = 1e-9;
+    const Plan late = PushrPlanner(parameters).plan(scenario);
+    EXPECT_EQ(late.status, PlanningStatus::Timeout);
+    EXPECT_FALSE(late.message.empty());
+
+    const Plan stopped = PushrPlanner().plan(scenario, ompl::base::plannerAlwaysTerminatingCondition());
+    EXPECT_EQ(stopped.status, PlanningStatus::Timeout);
+    EXPECT_TRUE(stopped.segments.empty());
+}
+
+TEST(PlanJson, FileRoundTripAndErrorsNameTheKey)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const Scenario scenario = loadScenario(scenarioPath("ex4"));
+    const Plan plan = PushrPlanner().plan(scenario);
+    ASSERT_TRUE(plan.solved()) << plan.message;
+    const std::string path = ::testing::TempDir() + "/pipeline_test_plan.json";
+    writePlanJson(path, plan);
+    const Plan read = readPlanJson(path);
+    EXPECT_EQ(read.makespan, plan.makespan);
+    EXPECT_TRUE(validatePlan(read).valid);
+    std::remove(path.c_str());
+
+    nlohmann::json broken = toJson(plan);
+    broken["segments"][1]["problem"]["robots"][0]["footprint"]["front"] = "long";
+    try
+    {
+        planFromJson(broken, "broken.json");
+        FAIL() << "a string footprint was accepted";
+    }
+    catch (const InputError &error)
+    {
+        EXPECT_EQ(error.file(), "broken.json");
+        EXPECT_EQ(error.key(), "segments[1].problem.robots[0].footprint.front");
+    }
+    broken = toJson(plan);
+    broken["robots"][0]["trajectory"][2]["direction"] = "sideways";
+    EXPECT_THROW(planFromJson(broken, "broken.json"), InputError);
+    broken = toJson(plan);
+    broken["format"] = "something else";
+    EXPECT_THROW(planFromJson(broken, "broken.json"), InputError);
+    EXPECT_THROW(readPlanJson(::testing::TempDir() + "/no_such_plan.json"), InputError);
 }
 
 TEST(MonteCarloTrials, SummaryIsThePapersStatisticsOverSuccessfulTrials)

@@ -4,12 +4,14 @@ add_executable(pushr
     CliSupport.cpp
     ValidateCommand.cpp
     ClcbsCommand.cpp
+    AssignCommand.cpp
     PipelineSupport.cpp
     PlanCommand.cpp
     SimulateCommand.cpp
     RunCommand.cpp)
 target_link_libraries(pushr PRIVATE ompl_pushr_io Boost::program_options)
 target_link_libraries(pushr PRIVATE ompl_pushr::pipeline)
+target_link_libraries(pushr PRIVATE ompl_pushr::assignment)
 target_compile_definitions(pushr PRIVATE
     OMPL_PUSHR_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     OMPL_PUSHR_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_pushr")

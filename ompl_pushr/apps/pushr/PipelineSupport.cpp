@@ -99,6 +99,11 @@ namespace ompl_pushr::cli
         return {{"source", plan.assignmentSource}, {"rounds", plan.rounds}, {"robots", robots}};
     }
 
+    std::string planStatusName(const Plan &plan)
+    {
+        return plan.solved() && !plan.valid ? "invalid" : toString(plan.status);
+    }
+
     std::string planFailure(const Plan &plan)
     {
         if (!plan.solved())

@@ -37,6 +37,10 @@ namespace ompl_pushr::cli
     /** \brief {"source", "rounds" (block indices, -1 idle), "robots": [{"name", "blocks": [names]}]}. */
     nlohmann::json assignmentJson(const Scenario &scenario, const Plan &plan);
 
+    /** \brief The plan's status for the JSON output: "solved", "timeout", "infeasible", or "invalid" for a
+        solved plan the validator rejects. */
+    std::string planStatusName(const Plan &plan);
+
     /** \brief Why a plan is unusable (not solved, or rejected by the validator), or "" if it is fine. */
     std::string planFailure(const Plan &plan);
 

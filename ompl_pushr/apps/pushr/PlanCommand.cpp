@@ -30,66 +30,70 @@ namespace ompl_pushr::cli
         po::options_description all;
         all.add(visible).add_options()("scenario", po::value<std::string>()->required(), "scenario file");
 
-        return runGuarded("plan", visible, [&] {
-            const po::variables_map values = parseArguments(arguments, all, {"scenario"});
-            if (values.count("help") != 0)
+        return runGuarded(
+            "plan", visible,
+            [&]
             {
-                std::cout << visible << "\n";
-                return static_cast<int>(kExitOk);
-            }
-            const bool json = values.count("json") != 0;
-            const PushrPlannerParameters parameters = plannerParameters(values);
-            const Scenario scenario = loadScenario(values["scenario"].as<std::string>());
-            const std::string outputPath = values["output"].as<std::string>();
-            const std::optional<std::string> svgPath =
-                values.count("svg") != 0 ? std::optional<std::string>(values["svg"].as<std::string>()) : std::nullopt;
-            // Opening the writers first reports an unwritable path before minutes of planning.
-            std::unique_ptr<AtomicFileWriter> planWriter = openOutput(outputPath, "--output");
-            std::unique_ptr<AtomicFileWriter> svgWriter = svgPath ? openOutput(*svgPath, "--svg") : nullptr;
+                const po::variables_map values = parseArguments(arguments, all, {"scenario"});
+                if (values.count("help") != 0)
+                {
+                    std::cout << visible << "\n";
+                    return static_cast<int>(kExitOk);
+                }
+                const bool json = values.count("json") != 0;
+                const PushrPlannerParameters parameters = plannerParameters(values);
+                const Scenario scenario = loadScenario(values["scenario"].as<std::string>());
+                const std::string outputPath = values["output"].as<std::string>();
+                const std::optional<std::string> svgPath =
+                    values.count("svg") != 0 ? std::optional<std::string>(values["svg"].as<std::string>())
+                                             : std::nullopt;
+                // Opening the writers first reports an unwritable path before minutes of planning.
+                std::unique_ptr<AtomicFileWriter> planWriter = openOutput(outputPath, "--output");
+                std::unique_ptr<AtomicFileWriter> svgWriter = svgPath ? openOutput(*svgPath, "--svg") : nullptr;
 
-            const Plan plan = PushrPlanner(parameters).plan(scenario);
-            const std::string failure = planFailure(plan);
-            nlohmann::json summary = {{"command", "plan"},
-                                      {"scenario", scenario.name},
-                                      {"status", failure.empty() ? toString(plan.status) : "invalid"},
-                                      {"message", failure.empty() ? plan.message : failure},
-                                      {"planning_time_s", plan.planningTime},
-                                      {"makespan_s", plan.makespan},
-                                      {"valid", plan.valid},
-                                      {"assignment", assignmentJson(scenario, plan)}};
-            if (!failure.empty())
-            {
+                const Plan plan = PushrPlanner(parameters).plan(scenario);
+                const std::string failure = planFailure(plan);
+                nlohmann::json summary = {{"command", "plan"},
+                                          {"scenario", scenario.name},
+                                          {"status", planStatusName(plan)},
+                                          {"message", failure.empty() ? plan.message : failure},
+                                          {"planning_time_s", plan.planningTime},
+                                          {"makespan_s", plan.makespan},
+                                          {"valid", plan.valid},
+                                          {"assignment", assignmentJson(scenario, plan)}};
+                if (!failure.empty())
+                {
+                    if (json)
+                        std::cout << summary.dump(2) << "\n";
+                    std::cerr << "pushr plan: " << scenario.name << ": " << failure << "\n";
+                    return static_cast<int>(kExitNotSolved);  // the writers remove their temporaries
+                }
+
+                planWriter->stream() << toJson(plan).dump(1) << "\n";
+                if (svgWriter)
+                    svgWriter->stream() << renderPlanSvg(scenario, plan);
+                planWriter->commit();
+                if (svgWriter)
+                    svgWriter->commit();
+
+                summary["output"] = outputPath;
+                summary["svg"] = svgPath ? nlohmann::json(*svgPath) : nlohmann::json(nullptr);
+                summary["segments"] = plan.segments.size();
                 if (json)
+                {
                     std::cout << summary.dump(2) << "\n";
-                std::cerr << "pushr plan: " << scenario.name << ": " << failure << "\n";
-                return static_cast<int>(kExitNotSolved);  // the writers remove their temporaries
-            }
-
-            planWriter->stream() << toJson(plan).dump(1) << "\n";
-            if (svgWriter)
-                svgWriter->stream() << renderPlanSvg(scenario, plan);
-            planWriter->commit();
-            if (svgWriter)
-                svgWriter->commit();
-
-            summary["output"] = outputPath;
-            summary["svg"] = svgPath ? nlohmann::json(*svgPath) : nlohmann::json(nullptr);
-            summary["segments"] = plan.segments.size();
-            if (json)
-            {
-                std::cout << summary.dump(2) << "\n";
+                    return static_cast<int>(kExitOk);
+                }
+                std::cout << std::fixed << std::setprecision(2) << "PuSHR plan for " << scenario.name << " ("
+                          << scenario.robotCount() << " robots, " << scenario.blockCount() << " blocks)\n"
+                          << "  assignment (" << plan.assignmentSource << ", " << plan.rounds.size() << " round"
+                          << (plan.rounds.size() == 1 ? "" : "s") << "):\n"
+                          << describeAssignment(scenario, plan, "    ") << "  planning time  " << std::setprecision(3)
+                          << plan.planningTime << " s\n"
+                          << "  makespan       " << std::setprecision(2) << plan.makespan << " s ("
+                          << plan.segments.size() << " synchronised segments, all validated)\n"
+                          << "  wrote          " << outputPath << (svgPath ? ", " + *svgPath : std::string()) << "\n";
                 return static_cast<int>(kExitOk);
-            }
-            std::cout << std::fixed << std::setprecision(2) << "PuSHR plan for " << scenario.name << " ("
-                      << scenario.robotCount() << " robots, " << scenario.blockCount() << " blocks)\n"
-                      << "  assignment (" << plan.assignmentSource << ", " << plan.rounds.size() << " round"
-                      << (plan.rounds.size() == 1 ? "" : "s") << "):\n"
-                      << describeAssignment(scenario, plan, "    ") << "  planning time  " << std::setprecision(3)
-                      << plan.planningTime << " s\n"
-                      << "  makespan       " << std::setprecision(2) << plan.makespan << " s (" << plan.segments.size()
-                      << " synchronised segments, all validated)\n"
-                      << "  wrote          " << outputPath << (svgPath ? ", " + *svgPath : std::string()) << "\n";
-            return static_cast<int>(kExitOk);
-        });
+            });
     }
 }  // namespace ompl_pushr::cli

@@ -25,83 +25,88 @@ namespace ompl_pushr::cli
         po::options_description all;
         all.add(visible).add_options()("scenario", po::value<std::string>(), "scenario file");
 
-        return runGuarded("run", visible, [&] {
-            const po::variables_map values = parseArguments(arguments, all, {"scenario"});
-            if (values.count("help") != 0)
+        return runGuarded(
+            "run", visible,
+            [&]
             {
-                std::cout << visible << "\n";
-                return static_cast<int>(kExitOk);
-            }
-            const bool json = values.count("json") != 0;
-            const PushrPlannerParameters parameters = plannerParameters(values);
-            const std::string path = values.count("scenario") != 0 ? values["scenario"].as<std::string>()
-                                                                   : bundledScenarioDir() + "/ex3.yaml";
-            const Scenario scenario = loadScenario(path);
-            const std::string paper = paperScenarioName(scenario.name);
+                const po::variables_map values = parseArguments(arguments, all, {"scenario"});
+                if (values.count("help") != 0)
+                {
+                    std::cout << visible << "\n";
+                    return static_cast<int>(kExitOk);
+                }
+                const bool json = values.count("json") != 0;
+                const PushrPlannerParameters parameters = plannerParameters(values);
+                const std::string path = values.count("scenario") != 0 ? values["scenario"].as<std::string>()
+                                                                       : bundledScenarioDir() + "/ex3.yaml";
+                const Scenario scenario = loadScenario(path);
+                const std::string paper = paperScenarioName(scenario.name);
 
-            const Plan plan = PushrPlanner(parameters).plan(scenario);
-            const std::string failure = planFailure(plan);
-            nlohmann::json result = {{"command", "run"},
-                                     {"scenario", scenario.name},
-                                     {"scenario_file", path},
-                                     {"status", failure.empty() ? toString(plan.status) : "invalid"},
-                                     {"planning_time_s", plan.planningTime},
-                                     {"plan_makespan_s", plan.makespan},
-                                     {"assignment", assignmentJson(scenario, plan)}};
-            if (!failure.empty())
-            {
-                result["message"] = failure;
+                const Plan plan = PushrPlanner(parameters).plan(scenario);
+                const std::string failure = planFailure(plan);
+                nlohmann::json result = {{"command", "run"},
+                                         {"scenario", scenario.name},
+                                         {"scenario_file", path},
+                                         {"status", planStatusName(plan)},
+                                         {"planning_time_s", plan.planningTime},
+                                         {"plan_makespan_s", plan.makespan},
+                                         {"assignment", assignmentJson(scenario, plan)}};
+                if (!failure.empty())
+                {
+                    result["message"] = failure;
+                    if (json)
+                        std::cout << result.dump(2) << "\n";
+                    std::cerr << "pushr: " << scenario.name << ": " << failure << "\n";
+                    return static_cast<int>(kExitNotSolved);
+                }
+
+                MonteCarloOptions options;
+                options.trials = 1;
+                options.perturbRadius = 0.0;
+                const MonteCarloSummary summary = runTrials(plan, scenario, options);
+                const TrialMetrics &trial = summary.results.front().metrics;
+                result["success"] = trial.success;
+                result["collision"] = trial.collision;
+                result["makespan_s"] = std::isfinite(trial.makespan) ? nlohmann::json(trial.makespan) : nullptr;
+                result["min_distance_m"] =
+                    std::isfinite(trial.minDistance) ? nlohmann::json(trial.minDistance) : nullptr;
+                result["block_errors_m"] = trial.blockErrors;
                 if (json)
+                {
                     std::cout << result.dump(2) << "\n";
-                std::cerr << "pushr: " << scenario.name << ": " << failure << "\n";
-                return static_cast<int>(kExitNotSolved);
-            }
+                    return static_cast<int>(trial.success ? kExitOk : kExitNotSolved);
+                }
 
-            MonteCarloOptions options;
-            options.trials = 1;
-            options.perturbRadius = 0.0;
-            const MonteCarloSummary summary = runTrials(plan, scenario, options);
-            const TrialMetrics &trial = summary.results.front().metrics;
-            result["success"] = trial.success;
-            result["collision"] = trial.collision;
-            result["makespan_s"] = std::isfinite(trial.makespan) ? nlohmann::json(trial.makespan) : nullptr;
-            result["min_distance_m"] = std::isfinite(trial.minDistance) ? nlohmann::json(trial.minDistance) : nullptr;
-            result["block_errors_m"] = trial.blockErrors;
-            if (json)
-            {
-                std::cout << result.dump(2) << "\n";
+                std::cout << std::fixed << std::setprecision(2);
+                std::cout << "PuSHR: " << scenario.robotCount() << " robots push " << scenario.blockCount()
+                          << " blocks to their goals  (" << scenario.name
+                          << (paper.empty() ? "" : ", paper scenario " + paper) << ")\n\n"
+                          << "  assignment    " << (plan.assignmentSource == "given" ? "given by the file" : "ECBS-TA")
+                          << ", " << plan.rounds.size() << " round" << (plan.rounds.size() == 1 ? "" : "s") << "\n"
+                          << describeAssignment(scenario, plan, "                ") << "  planning      "
+                          << std::setprecision(3) << plan.planningTime << " s  (" << plan.segments.size()
+                          << " synchronised segments, each re-checked by the plan validator)\n"
+                          << std::setprecision(2) << "  plan          makespan " << plan.makespan << " s\n\n"
+                          << "  simulated     one trial, unperturbed starts, MPC at 20 Hz, quasistatic block pushing\n";
+                if (trial.success)
+                    std::cout << "  result        SUCCESS: every block within 0.10 m of its goal, no collision\n";
+                else
+                    std::cout << "  result        FAILED: "
+                              << (trial.collision ? "two robots collided"
+                                                  : (trial.timeout ? "time ran out" : "a block missed its goal"))
+                              << "\n";
+                if (std::isfinite(trial.makespan))
+                    std::cout << "  makespan      " << trial.makespan
+                              << " s  (until the last block reached its goal)\n";
+                if (std::isfinite(trial.minDistance))
+                    std::cout << "  min distance  " << trial.minDistance << " m  (closest two robots came)\n";
+                std::cout << "  block errors ";
+                for (double error : trial.blockErrors)
+                    std::cout << " " << std::setprecision(3) << error;
+                std::cout << " m\n\n"
+                          << "  next: pushr simulate " << path << " --trials 100 --jobs 2\n"
+                          << "        pushr plan " << path << " -o plan.json --svg plan.svg\n";
                 return static_cast<int>(trial.success ? kExitOk : kExitNotSolved);
-            }
-
-            std::cout << std::fixed << std::setprecision(2);
-            std::cout << "PuSHR: " << scenario.robotCount() << " robots push " << scenario.blockCount()
-                      << " blocks to their goals  (" << scenario.name << (paper.empty() ? "" : ", paper scenario " + paper)
-                      << ")\n\n"
-                      << "  assignment    " << (plan.assignmentSource == "given" ? "given by the file" : "ECBS-TA")
-                      << ", " << plan.rounds.size() << " round" << (plan.rounds.size() == 1 ? "" : "s") << "\n"
-                      << describeAssignment(scenario, plan, "                ") << "  planning      "
-                      << std::setprecision(3) << plan.planningTime << " s  (" << plan.segments.size()
-                      << " synchronised segments, each re-checked by the plan validator)\n"
-                      << std::setprecision(2) << "  plan          makespan " << plan.makespan << " s\n\n"
-                      << "  simulated     one trial, unperturbed starts, MPC at 20 Hz, quasistatic block pushing\n";
-            if (trial.success)
-                std::cout << "  result        SUCCESS: every block within 0.10 m of its goal, no collision\n";
-            else
-                std::cout << "  result        FAILED: "
-                          << (trial.collision ? "two robots collided"
-                                              : (trial.timeout ? "time ran out" : "a block missed its goal"))
-                          << "\n";
-            if (std::isfinite(trial.makespan))
-                std::cout << "  makespan      " << trial.makespan << " s  (until the last block reached its goal)\n";
-            if (std::isfinite(trial.minDistance))
-                std::cout << "  min distance  " << trial.minDistance << " m  (closest two robots came)\n";
-            std::cout << "  block errors ";
-            for (double error : trial.blockErrors)
-                std::cout << " " << std::setprecision(3) << error;
-            std::cout << " m\n\n"
-                      << "  next: pushr simulate " << path << " --trials 100 --jobs 2\n"
-                      << "        pushr plan " << path << " -o plan.json --svg plan.svg\n";
-            return static_cast<int>(trial.success ? kExitOk : kExitNotSolved);
-        });
+            });
     }
 }  // namespace ompl_pushr::cli

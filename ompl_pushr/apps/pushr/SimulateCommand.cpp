@@ -41,9 +41,8 @@ namespace ompl_pushr::cli
             "trials", po::value<std::size_t>()->default_value(defaults.trials), "number of trials")(
             "seed", po::value<std::uint64_t>()->default_value(defaults.seed), "base seed of the perturbations")(
             "jobs", po::value<unsigned>()->default_value(1), "trials run in parallel")(
-            "perturb", po::value<double>()->default_value(defaults.perturbRadius),
-            "start perturbation radius, metres")("speed-gain", po::value<double>()->default_value(1.0),
-                                                 "actuation error: applied / commanded speed")(
+            "perturb", po::value<double>()->default_value(defaults.perturbRadius), "start perturbation radius, metres")(
+            "speed-gain", po::value<double>()->default_value(1.0), "actuation error: applied / commanded speed")(
             "steering-offset", po::value<double>()->default_value(0.0), "actuation error: steering offset, rad")(
             "command-delay", po::value<unsigned>()->default_value(0), "actuation error: delay, control periods")(
             "svg", po::value<std::string>(), "draw the plan and the executed trial 1 as SVG")(
@@ -52,101 +51,106 @@ namespace ompl_pushr::cli
         po::options_description all;
         all.add(visible).add_options()("scenario", po::value<std::string>()->required(), "scenario file");
 
-        return runGuarded("simulate", visible, [&] {
-            const po::variables_map values = parseArguments(arguments, all, {"scenario"});
-            if (values.count("help") != 0)
+        return runGuarded(
+            "simulate", visible,
+            [&]
             {
-                std::cout << visible << "\n";
-                return static_cast<int>(kExitOk);
-            }
-            const bool json = values.count("json") != 0;
-            const PushrPlannerParameters parameters = plannerParameters(values);
-            MonteCarloOptions options;
-            options.trials = values["trials"].as<std::size_t>();
-            options.seed = values["seed"].as<std::uint64_t>();
-            options.jobs = values["jobs"].as<unsigned>();
-            options.perturbRadius = values["perturb"].as<double>();
-            if (options.trials == 0)
-                throw po::invalid_option_value("--trials 0 (must be at least 1)");
-            if (options.jobs == 0)
-                throw po::invalid_option_value("--jobs 0 (must be at least 1)");
-            if (!(options.perturbRadius >= 0.0) || !std::isfinite(options.perturbRadius))
-                throw po::invalid_option_value("--perturb (must be a non-negative number of metres)");
-            ActuationError actuation;
-            actuation.speedGain = values["speed-gain"].as<double>();
-            actuation.steeringOffset = values["steering-offset"].as<double>();
-            actuation.commandDelay = values["command-delay"].as<unsigned>();
-            if (!(actuation.speedGain > 0.0) || !std::isfinite(actuation.speedGain) ||
-                !std::isfinite(actuation.steeringOffset))
-                throw po::invalid_option_value("--speed-gain / --steering-offset (must be finite, gain positive)");
-            options.trial.actuation = {actuation};
+                const po::variables_map values = parseArguments(arguments, all, {"scenario"});
+                if (values.count("help") != 0)
+                {
+                    std::cout << visible << "\n";
+                    return static_cast<int>(kExitOk);
+                }
+                const bool json = values.count("json") != 0;
+                const PushrPlannerParameters parameters = plannerParameters(values);
+                MonteCarloOptions options;
+                options.trials = values["trials"].as<std::size_t>();
+                options.seed = values["seed"].as<std::uint64_t>();
+                options.jobs = values["jobs"].as<unsigned>();
+                options.perturbRadius = values["perturb"].as<double>();
+                if (options.trials == 0)
+                    throw po::invalid_option_value("--trials 0 (must be at least 1)");
+                if (options.jobs == 0)
+                    throw po::invalid_option_value("--jobs 0 (must be at least 1)");
+                if (!(options.perturbRadius >= 0.0) || !std::isfinite(options.perturbRadius))
+                    throw po::invalid_option_value("--perturb (must be a non-negative number of metres)");
+                ActuationError actuation;
+                actuation.speedGain = values["speed-gain"].as<double>();
+                actuation.steeringOffset = values["steering-offset"].as<double>();
+                actuation.commandDelay = values["command-delay"].as<unsigned>();
+                if (!(actuation.speedGain > 0.0) || !std::isfinite(actuation.speedGain) ||
+                    !std::isfinite(actuation.steeringOffset))
+                    throw po::invalid_option_value("--speed-gain / --steering-offset (must be finite, gain positive)");
+                options.trial.actuation = {actuation};
 
-            const Scenario scenario = loadScenario(values["scenario"].as<std::string>());
-            const std::optional<std::string> svgPath =
-                values.count("svg") != 0 ? std::optional<std::string>(values["svg"].as<std::string>()) : std::nullopt;
-            std::unique_ptr<AtomicFileWriter> svgWriter = svgPath ? openOutput(*svgPath, "--svg") : nullptr;
+                const Scenario scenario = loadScenario(values["scenario"].as<std::string>());
+                const std::optional<std::string> svgPath =
+                    values.count("svg") != 0 ? std::optional<std::string>(values["svg"].as<std::string>())
+                                             : std::nullopt;
+                std::unique_ptr<AtomicFileWriter> svgWriter = svgPath ? openOutput(*svgPath, "--svg") : nullptr;
 
-            std::cerr << "pushr simulate: planning " << scenario.name << "...\n";
-            const Plan plan = PushrPlanner(parameters).plan(scenario);
-            nlohmann::json planJson = {{"status", toString(plan.status)},
-                                       {"valid", plan.valid},
-                                       {"planning_time_s", plan.planningTime},
-                                       {"makespan_s", plan.makespan},
-                                       {"assignment", assignmentJson(scenario, plan)}};
-            const std::string failure = planFailure(plan);
-            if (!failure.empty())
-            {
+                std::cerr << "pushr simulate: planning " << scenario.name << "...\n";
+                const Plan plan = PushrPlanner(parameters).plan(scenario);
+                nlohmann::json planJson = {{"status", planStatusName(plan)},
+                                           {"valid", plan.valid},
+                                           {"planning_time_s", plan.planningTime},
+                                           {"makespan_s", plan.makespan},
+                                           {"assignment", assignmentJson(scenario, plan)}};
+                const std::string failure = planFailure(plan);
+                if (!failure.empty())
+                {
+                    if (json)
+                        std::cout << nlohmann::json{{"command", "simulate"},
+                                                    {"scenario", scenario.name},
+                                                    {"plan", planJson},
+                                                    {"message", failure}}
+                                         .dump(2)
+                                  << "\n";
+                    std::cerr << "pushr simulate: " << scenario.name << ": " << failure << "\n";
+                    return static_cast<int>(kExitNotSolved);
+                }
+
+                if (svgWriter)
+                    options.traceTrial = 0;
+                options.progress = stderrProgress("pushr simulate: " + scenario.name);
+                const MonteCarloSummary summary = runTrials(plan, scenario, options);
+                if (svgWriter)
+                {
+                    const ExecutedTraces traces = executedTraces(summary.results.front().metrics.trace);
+                    svgWriter->stream() << renderPlanSvg(scenario, plan, &traces);
+                    svgWriter->commit();
+                }
+
                 if (json)
-                    std::cout << nlohmann::json{{"command", "simulate"},
-                                                {"scenario", scenario.name},
-                                                {"plan", planJson},
-                                                {"message", failure}}
-                                     .dump(2)
-                              << "\n";
-                std::cerr << "pushr simulate: " << scenario.name << ": " << failure << "\n";
-                return static_cast<int>(kExitNotSolved);
-            }
-
-            if (svgWriter)
-                options.traceTrial = 0;
-            options.progress = stderrProgress("pushr simulate: " + scenario.name);
-            const MonteCarloSummary summary = runTrials(plan, scenario, options);
-            if (svgWriter)
-            {
-                const ExecutedTraces traces = executedTraces(summary.results.front().metrics.trace);
-                svgWriter->stream() << renderPlanSvg(scenario, plan, &traces);
-                svgWriter->commit();
-            }
-
-            if (json)
-            {
-                nlohmann::json result = trialSummaryJson(summary);
-                result["command"] = "simulate";
-                result["scenario"] = scenario.name;
-                result["seed"] = options.seed;
-                result["perturb_m"] = options.perturbRadius;
-                result["plan"] = planJson;
-                result["svg"] = svgPath ? nlohmann::json(*svgPath) : nlohmann::json(nullptr);
-                std::cout << result.dump(2) << "\n";
+                {
+                    nlohmann::json result = trialSummaryJson(summary);
+                    result["command"] = "simulate";
+                    result["scenario"] = scenario.name;
+                    result["seed"] = options.seed;
+                    result["perturb_m"] = options.perturbRadius;
+                    result["plan"] = planJson;
+                    result["svg"] = svgPath ? nlohmann::json(*svgPath) : nlohmann::json(nullptr);
+                    std::cout << result.dump(2) << "\n";
+                    return static_cast<int>(kExitOk);
+                }
+                const std::string paper = paperScenarioName(scenario.name);
+                std::cout << std::fixed << std::setprecision(3) << "PuSHR on " << scenario.name
+                          << (paper.empty() ? "" : " (" + paper + ")") << ": " << scenario.robotCount() << " robots, "
+                          << scenario.blockCount() << " blocks; planned in " << plan.planningTime
+                          << " s, plan makespan " << std::setprecision(2) << plan.makespan << " s\n"
+                          << summary.trials << " trials (start perturbation " << options.perturbRadius << " m, seed "
+                          << options.seed << "):\n"
+                          << "  success rate   " << summary.successRate << " (" << summary.successes << "/"
+                          << summary.trials << "; " << summary.collisions << " collisions, " << summary.timeouts
+                          << " timeouts)\n"
+                          << "  makespan       " << meanStd(summary.makespanMean, summary.makespanStd, "s") << "\n"
+                          << "  min distance   " << meanStd(summary.minDistanceMean, summary.minDistanceStd, "m")
+                          << "\n"
+                          << "  worst block    " << std::setprecision(3) << summary.worstBlockError
+                          << " m from its goal\n";
+                if (svgPath)
+                    std::cout << "  wrote          " << *svgPath << "\n";
                 return static_cast<int>(kExitOk);
-            }
-            const std::string paper = paperScenarioName(scenario.name);
-            std::cout << std::fixed << std::setprecision(3) << "PuSHR on " << scenario.name
-                      << (paper.empty() ? "" : " (" + paper + ")") << ": " << scenario.robotCount() << " robots, "
-                      << scenario.blockCount() << " blocks; planned in " << plan.planningTime << " s, plan makespan "
-                      << std::setprecision(2) << plan.makespan << " s\n"
-                      << summary.trials << " trials (start perturbation " << options.perturbRadius << " m, seed "
-                      << options.seed << "):\n"
-                      << "  success rate   " << summary.successRate << " (" << summary.successes << "/"
-                      << summary.trials << "; " << summary.collisions << " collisions, " << summary.timeouts
-                      << " timeouts)\n"
-                      << "  makespan       " << meanStd(summary.makespanMean, summary.makespanStd, "s") << "\n"
-                      << "  min distance   " << meanStd(summary.minDistanceMean, summary.minDistanceStd, "m") << "\n"
-                      << "  worst block    " << std::setprecision(3) << summary.worstBlockError
-                      << " m from its goal\n";
-            if (svgPath)
-                std::cout << "  wrote          " << *svgPath << "\n";
-            return static_cast<int>(kExitOk);
-        });
+            });
     }
 }  // namespace ompl_pushr::cli

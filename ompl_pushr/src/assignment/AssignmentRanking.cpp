@@ -110,6 +110,8 @@ namespace ompl_pushr
             }
         };
         startRound(0.0);
+        if (ranking.empty())
+            throw std::invalid_argument("rankAssignments: no assignment lets the robots reach every block");
 
         std::sort(ranking.begin(), ranking.end(),
                   [](const RankedAssignment &a, const RankedAssignment &b)

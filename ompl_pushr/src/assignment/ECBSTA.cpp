@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <set>
@@ -234,10 +232,6 @@ namespace ompl_pushr
                 std::unique_ptr<HighLevelNode> node = std::move(nodes_[id]);
                 openByBound_.erase({node->lowerBound, id});
                 ++highLevelExpansions_;
-                if (std::getenv("ECBSTA_DEBUG") && highLevelExpansions_ % 500 == 1)
-                    fprintf(stderr, "HL %zu: B %ld thr %ld open %zu focal %zu | node cost %ld LB %ld conf %d root %d bypass %zu\n",
-                            highLevelExpansions_, reportedBound_, threshold_, openByBound_.size() + 1, focal_.size() + 1,
-                            node->cost, node->lowerBound, node->conflicts, (int)node->isRoot, bypasses_);
 
                 const std::optional<Conflict> conflict = scanner_.firstConflict(node->plans, tasks_);
                 if (!conflict)

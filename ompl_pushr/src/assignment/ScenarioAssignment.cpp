@@ -62,6 +62,7 @@ namespace ompl_pushr
             for (int block : remaining)
                 problem.tasks.push_back(blockTasks[static_cast<std::size_t>(block)]);
             problem.pickupBlocksCell = options.blocksAreObstacles;
+            problem.goalWaitsFree = options.goalWaitsFree;
 
             ECBSTA solver(std::move(problem));
             solver.setSuboptimality(options.suboptimality);
@@ -109,7 +110,7 @@ namespace ompl_pushr
             result.rounds.push_back(std::move(round));
         }
         result.status = PlanningStatus::Solved;
-        result.message = std::to_string(result.rounds.size()) + " round(s), cost " + std::to_string(result.cost);
+        result.message = std::to_string(result.rounds.size()) + " round(s), cost " + std::to_string(static_cast<long>(result.cost));
         return finish(result);
     }
 }  // namespace ompl_pushr

@@ -187,6 +187,36 @@ namespace ompl_pushr
         return best;
     }
 
+    std::size_t ReferencePath::descendToNearest(double x, double y, std::size_t hint, std::size_t first,
+                                                std::size_t last) const
+    {
+        auto squaredDistance = [&](std::size_t i)
+        {
+            const double dx = samples_[i].x - x;
+            const double dy = samples_[i].y - y;
+            return dx * dx + dy * dy;
+        };
+        std::size_t best = std::min(std::max(hint, first), last);
+        double bestDistance = squaredDistance(best);
+        while (best < last)
+        {
+            const double next = squaredDistance(best + 1);
+            if (next >= bestDistance)
+                break;
+            ++best;
+            bestDistance = next;
+        }
+        while (best > first)
+        {
+            const double previous = squaredDistance(best - 1);
+            if (previous >= bestDistance)
+                break;
+            --best;
+            bestDistance = previous;
+        }
+        return best;
+    }
+
     std::size_t ReferencePath::sampleAtArcLength(double arcLength, std::size_t first, std::size_t last) const
     {
         const auto begin = samples_.begin() + static_cast<std::ptrdiff_t>(first);

@@ -249,12 +249,15 @@ namespace ompl_pushr
         const double cutoffSquared = parameters_.collisionCutoff * parameters_.collisionCutoff;
         const bool alongPath = parameters_.crossTrackModel == CrossTrackModel::Path;
 
-        // Lateral offset and arc length of a point (the plan's frame at its nearest sample, or the
-        // reference line).
+        // Lateral offset and arc length of a point in the plan's frame at its nearest sample (or on the
+        // reference line). Consecutive rollout poses are near each other on the plan, so each search starts
+        // where the last one ended.
+        std::size_t nearestHint = progress_;
         auto project = [&](double x, double y, double &lateral, double &arc)
         {
-            const ReferencePath::Sample &s =
-                alongPath ? path_.sample(path_.nearestSample(x, y, progress_, windowLast)) : reference;
+            if (alongPath)
+                nearestHint = path_.descendToNearest(x, y, nearestHint, progress_, windowLast);
+            const ReferencePath::Sample &s = alongPath ? path_.sample(nearestHint) : reference;
             const double dx = x - s.x;
             const double dy = y - s.y;
             lateral = std::fabs(dy * s.cosYaw - dx * s.sinYaw);
@@ -262,6 +265,7 @@ namespace ompl_pushr
         };
         double currentLateral, currentArc;
         project(pose.x, pose.y, currentLateral, currentArc);
+        const std::size_t currentNearest = nearestHint;
 
         const std::size_t count = library.size();
         std::size_t best = ControlLibrary::stopIndex();
@@ -277,6 +281,7 @@ namespace ompl_pushr
             // horizon starts it again when the schedule moves on): without this a constant-speed rollout
             // would be charged for overshooting a wait or the goal, and the robot would stop short of it.
             bool standing = false;
+            nearestHint = currentNearest;
             double lastX = pose.x, lastY = pose.y, lastYaw = pose.yaw, lastLateral = currentLateral,
                    lastArc = currentArc;
             for (unsigned j = 0; j < steps; ++j)
@@ -292,7 +297,8 @@ namespace ompl_pushr
                     const double y = pose.y + sinYaw * localX + cosYaw * local.y;
                     const double stepCos = cosYaw * localCos - sinYaw * localSin;
                     const double stepSin = sinYaw * localCos + cosYaw * localSin;
-                    const double yaw = std::atan2(stepSin, stepCos);
+                    // Left unnormalised here (lastRolloutPose() normalises): only x and y enter the cost.
+                    const double yaw = pose.yaw + gear * local.yaw;
                     if (feasibleSteps == steps &&
                         !isFeasible(footprintFrame(footprint, x, y, stepCos, stepSin, footprintRadius), {x, y, yaw}))
                         feasibleSteps = j;

@@ -188,10 +188,9 @@ namespace ompl_pushr
             const json &environment = reader.field(value, "environment", path);
             const std::string boundsPath = Reader::join(environmentPath, "bounds");
             const json &bounds = reader.field(environment, "bounds", environmentPath);
-            problem.environment.bounds = {reader.number(bounds, "min_x", boundsPath),
-                                          reader.number(bounds, "min_y", boundsPath),
-                                          reader.number(bounds, "max_x", boundsPath),
-                                          reader.number(bounds, "max_y", boundsPath)};
+            problem.environment.bounds = {
+                reader.number(bounds, "min_x", boundsPath), reader.number(bounds, "min_y", boundsPath),
+                reader.number(bounds, "max_x", boundsPath), reader.number(bounds, "max_y", boundsPath)};
             problem.environment.boundsPolicy =
                 reader.choice(environment, "bounds_policy", environmentPath, kBoundsPolicies);
             problem.environment.boundsMargin = reader.number(environment, "bounds_margin", environmentPath);
@@ -208,9 +207,9 @@ namespace ompl_pushr
             for (std::size_t k = 0; k < circles.size(); ++k)
             {
                 const std::string at = Reader::index(Reader::join(environmentPath, "circles"), k);
-                problem.environment.circleObstacles.push_back(
-                    {reader.number(circles[k], "x", at), reader.number(circles[k], "y", at),
-                     reader.number(circles[k], "radius", at)});
+                problem.environment.circleObstacles.push_back({reader.number(circles[k], "x", at),
+                                                               reader.number(circles[k], "y", at),
+                                                               reader.number(circles[k], "radius", at)});
             }
 
             const json &robots = reader.array(value, "robots", path);
@@ -326,9 +325,7 @@ namespace ompl_pushr
                 {"violations", plan.violations},
                 {"min_robot_distance_m", finiteOrNull(plan.minRobotDistance)},
                 {"assignment",
-                 {{"source", plan.assignmentSource},
-                  {"rounds", plan.rounds},
-                  {"blocks_of_robot", plan.blocksOfRobot}}},
+                 {{"source", plan.assignmentSource}, {"rounds", plan.rounds}, {"blocks_of_robot", plan.blocksOfRobot}}},
                 {"robots", robots},
                 {"segments", segments}};
     }

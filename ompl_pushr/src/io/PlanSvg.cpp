@@ -65,7 +65,7 @@ namespace ompl_pushr
         {
         public:
             Canvas(const WorkspaceBounds &bounds, const PlanSvgOptions &options)
-              : bounds_(bounds), scale_(options.pixelsPerMetre), margin_(options.marginMetres)
+                : bounds_(bounds), scale_(options.pixelsPerMetre), margin_(options.marginMetres)
             {
             }
 
@@ -96,7 +96,7 @@ namespace ompl_pushr
             }
 
             static constexpr double kTitleHeight = 28.0;
-            static constexpr double kLegendHeight = 34.0;
+            static constexpr double kLegendHeight = 50.0;
 
         private:
             WorkspaceBounds bounds_;
@@ -220,8 +220,9 @@ namespace ompl_pushr
                 << "\" r=\"" << number(canvas.length(0.6 * block.size)) << "\" fill=\"none\" stroke=\"" << colour
                 << "\" stroke-width=\"3\"/>\n";
             const std::string label = block.name.empty() ? "block" + std::to_string(j + 1) : block.name;
-            out << "<text x=\"" << number(canvas.x(block.start.x) + 8) << "\" y=\"" << number(canvas.y(block.start.y) - 8)
-                << "\" font-size=\"11\" fill=\"#333\">" << escape(label) << "</text>\n";
+            out << "<text x=\"" << number(canvas.x(block.start.x) + 8) << "\" y=\""
+                << number(canvas.y(block.start.y) - 8) << "\" font-size=\"11\" fill=\"#333\">" << escape(label)
+                << "</text>\n";
         }
 
         if (executed != nullptr)
@@ -247,8 +248,8 @@ namespace ompl_pushr
                 << "</text>\n";
         }
 
-        // Legend.
-        const double top = canvas.legendTop() + 20;
+        // Legend: line styles on the first row, symbols on the second.
+        double top = canvas.legendTop() + 18;
         double x = 10;
         auto legendLine = [&](const char *label, const LineStyle &style, const char *colour)
         {
@@ -258,19 +259,21 @@ namespace ompl_pushr
                 out << " stroke-dasharray=\"" << style.dash << "\"";
             out << "/>\n<text x=\"" << x + 40 << "\" y=\"" << top << "\" font-size=\"12\" fill=\"#333\">" << label
                 << "</text>\n";
-            x += 40 + 8.0 * std::char_traits<char>::length(label) + 18;
+            x += 40 + 6.5 * std::char_traits<char>::length(label) + 14;
         };
         legendLine("approach", styleOf(Phase::Approach), "#444");
         legendLine("push", styleOf(Phase::Push), "#444");
         legendLine("back-off", styleOf(Phase::BackOff), "#444");
         if (executed != nullptr)
             legendLine("executed", {1.0, ""}, "#222");
+        top += 20;
+        x = 10;
         out << "<rect x=\"" << x << "\" y=\"" << top - 10 << "\" width=\"10\" height=\"10\" fill=\"#888\"/>\n"
             << "<text x=\"" << x + 15 << "\" y=\"" << top << "\" font-size=\"12\" fill=\"#333\">block start</text>\n";
-        x += 100;
+        x += 95;
         out << "<circle cx=\"" << x + 5 << "\" cy=\"" << top - 5 << "\" r=\"6\" fill=\"none\" stroke=\"#888\" "
             << "stroke-width=\"3\"/>\n<text x=\"" << x + 16 << "\" y=\"" << top
-            << "\" font-size=\"12\" fill=\"#333\">block goal</text>\n";
+            << "\" font-size=\"12\" fill=\"#333\">block goal (colour: the robot that pushes it)</text>\n";
         out << "</svg>\n";
         return out.str();
     }

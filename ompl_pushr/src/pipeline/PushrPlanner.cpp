@@ -47,7 +47,7 @@ namespace ompl_pushr
             MultiRobotProblem problem;
             std::vector<bool> moving;
             Phase phase{Phase::Approach};
-            /** Label the motion up to the last reverse as BackOff (approaches of later rounds). */
+            /** Label a reverse run the robots start with as BackOff (approaches of later rounds). */
             bool leadingReverseIsBackOff{false};
             /** The CL-CBS parameters, if the segment needs a search. */
             CLCBSParameters search;
@@ -96,7 +96,8 @@ namespace ompl_pushr
             result.planner = "straight";
             for (std::size_t i = 0; i < problem.robotCount(); ++i)
                 if (request.moving[i])
-                    result.duration = std::max(result.duration, distanceXY(problem.starts[i], problem.goals[i]) / problem.speed);
+                    result.duration =
+                        std::max(result.duration, distanceXY(problem.starts[i], problem.goals[i]) / problem.speed);
             for (std::size_t i = 0; i < problem.robotCount(); ++i)
             {
                 if (!request.moving[i])
@@ -156,7 +157,8 @@ namespace ompl_pushr
             }
             if (!solution.solved())
             {
-                result.status = solution.status == PlanningStatus::Approximate ? PlanningStatus::Timeout : solution.status;
+                result.status =
+                    solution.status == PlanningStatus::Approximate ? PlanningStatus::Timeout : solution.status;
                 result.message = std::string("CL-CBS ") + toString(solution.status) +
                                  (solution.message.empty() ? std::string() : ": " + solution.message);
                 return result;
@@ -185,24 +187,31 @@ namespace ompl_pushr
         }
 
         /** Phases by what each robot does: the segment's phase while it still has motion ahead (waits
-            in between included), Wait once it has arrived; BackOff up to the last reverse motion. */
+            in between included), Wait once it has arrived; with \e leadingReverseIsBackOff, BackOff for a
+            reverse run the robot starts with (leaving the block it delivered). */
         void labelPhases(Trajectory &trajectory, Phase phase, bool leadingReverseIsBackOff)
         {
-            std::ptrdiff_t lastMotion = -1;
-            std::ptrdiff_t lastReverse = -1;
+            std::size_t firstMotion = trajectory.size();
+            std::size_t lastMotion = trajectory.size();
             for (std::size_t j = 0; j < trajectory.size(); ++j)
-            {
                 if (trajectory[j].direction != Direction::Stopped)
-                    lastMotion = static_cast<std::ptrdiff_t>(j);
-                if (trajectory[j].direction == Direction::Reverse)
-                    lastReverse = static_cast<std::ptrdiff_t>(j);
+                {
+                    firstMotion = std::min(firstMotion, j);
+                    lastMotion = j;
+                }
+            std::size_t backOffEnd = 0;  // one past the last BackOff point
+            if (leadingReverseIsBackOff && firstMotion < trajectory.size() &&
+                trajectory[firstMotion].direction == Direction::Reverse)
+            {
+                backOffEnd = firstMotion;
+                while (backOffEnd < trajectory.size() && trajectory[backOffEnd].direction == Direction::Reverse)
+                    ++backOffEnd;
             }
             for (std::size_t j = 0; j < trajectory.size(); ++j)
             {
-                const auto index = static_cast<std::ptrdiff_t>(j);
-                if (index > lastMotion)
+                if (lastMotion == trajectory.size() || j > lastMotion)
                     trajectory[j].phase = Phase::Wait;
-                else if (leadingReverseIsBackOff && index <= lastReverse)
+                else if (j >= firstMotion && j < backOffEnd)
                     trajectory[j].phase = Phase::BackOff;
                 else
                     trajectory[j].phase = phase;
@@ -227,8 +236,8 @@ namespace ompl_pushr
                         continue;
                     if (static_cast<std::size_t>(block) >= blocks)
                     {
-                        problem = "round " + std::to_string(r + 1) + " names block " + std::to_string(block) +
-                                  " of " + std::to_string(blocks);
+                        problem = "round " + std::to_string(r + 1) + " names block " + std::to_string(block) + " of " +
+                                  std::to_string(blocks);
                         return false;
                     }
                     ++seen[block];
@@ -305,15 +314,16 @@ namespace ompl_pushr
                 std::vector<double> durations;
                 for (double length : candidates)
                 {
-                    const ob::PlannerTerminationCondition soloPtc = ob::plannerOrTerminationCondition(
-                        ptc, ob::timedPlannerTerminationCondition(p.soloTimeLimit));
-                    durations.push_back(soloDuration(request, i, offsetAlongHeading(*contacts[i], -length),
-                                                     parameters, soloPtc) +
-                                        length / request.problem.speed);
+                    const ob::PlannerTerminationCondition soloPtc =
+                        ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(p.soloTimeLimit));
+                    durations.push_back(
+                        soloDuration(request, i, offsetAlongHeading(*contacts[i], -length), parameters, soloPtc) +
+                        length / request.problem.speed);
                     // The longest straight that is already as fast as a straight line allows needs no rivals.
                     if (durations.size() == 1 && std::isfinite(durations.front()) &&
-                        durations.front() <= distanceXY(request.problem.starts[i], *contacts[i]) /
-                                                     request.problem.speed + p.straightSlack)
+                        durations.front() <=
+                            distanceXY(request.problem.starts[i], *contacts[i]) / request.problem.speed +
+                                p.straightSlack)
                         break;
                 }
                 const double fastest = *std::min_element(durations.begin(), durations.end());
@@ -358,9 +368,7 @@ namespace ompl_pushr
         return offsetAlongHeading(blockPose, -(footprint.front + 0.5 * blockSize + gap));
     }
 
-    PushrPlanner::PushrPlanner(PushrPlannerParameters parameters) : parameters_(std::move(parameters))
-    {
-    }
+    PushrPlanner::PushrPlanner(PushrPlannerParameters parameters) : parameters_(std::move(parameters)) {}
 
     Plan PushrPlanner::plan(const Scenario &scenario) const
     {
@@ -391,6 +399,8 @@ namespace ompl_pushr
             return finish(PlanningStatus::Infeasible, "the scenario has no robots");
 
         // Task assignment.
+        if (total.eval())
+            return finish(PlanningStatus::Timeout, "the time limit was over before the task assignment");
         const Clock::time_point assignmentStarted = Clock::now();
         if (p.useGivenAssignment)
         {
@@ -404,9 +414,10 @@ namespace ompl_pushr
             if (assignment.status != PlanningStatus::Solved)
             {
                 plan.assignmentTime = secondsSince(assignmentStarted);
-                return finish(assignment.status == PlanningStatus::Approximate ? PlanningStatus::Timeout : assignment.status,
-                              std::string("task assignment ") + toString(assignment.status) +
-                                  (assignment.message.empty() ? std::string() : ": " + assignment.message));
+                return finish(
+                    assignment.status == PlanningStatus::Approximate ? PlanningStatus::Timeout : assignment.status,
+                    std::string("task assignment ") + toString(assignment.status) +
+                        (assignment.message.empty() ? std::string() : ": " + assignment.message));
             }
             for (const AssignmentRound &round : assignment.rounds)
                 plan.rounds.push_back(round.taskOfRobot);
@@ -456,6 +467,12 @@ namespace ompl_pushr
                 return true;
             const Clock::time_point segmentStarted = Clock::now();
             const std::string label = describe(request);
+            if (total.eval())
+            {
+                plan.status = PlanningStatus::Timeout;
+                plan.message = label + ": the time limit is over";
+                return false;
+            }
             SegmentResult result;
             bool validated = false;
             if (straight)
@@ -464,9 +481,8 @@ namespace ompl_pushr
                 const PlanValidationReport report = validatePlan(request.problem, result.trajectories, p.validation);
                 validated = report.valid;
                 if (!validated)
-                    OMPL_INFORM("%s: %s: the straight stretch is not free (%s); planning it with CL-CBS",
-                                name_.c_str(), label.c_str(),
-                                report.violations.empty() ? "?" : report.violations.front().c_str());
+                    OMPL_INFORM("%s: %s: the straight stretch is not free (%s); planning it with CL-CBS", name_.c_str(),
+                                label.c_str(), report.violations.empty() ? "?" : report.violations.front().c_str());
             }
             if (!validated)
             {
@@ -622,9 +638,8 @@ namespace ompl_pushr
             OMPL_WARN("%s: %s: the plan fails validation: %s", name_.c_str(), scenario.name.c_str(),
                       plan.violations.empty() ? "?" : plan.violations.front().c_str());
         char summary[160];
-        std::snprintf(summary, sizeof summary, "%zu round(s), %zu segments, makespan %.2f s, %s",
-                      plan.rounds.size(), plan.segments.size(), plan.makespan,
-                      plan.valid ? "validated" : "FAILS validation");
+        std::snprintf(summary, sizeof summary, "%zu round(s), %zu segments, makespan %.2f s, %s", plan.rounds.size(),
+                      plan.segments.size(), plan.makespan, plan.valid ? "validated" : "FAILS validation");
         return finish(PlanningStatus::Solved, summary);
     }
 }  // namespace ompl_pushr

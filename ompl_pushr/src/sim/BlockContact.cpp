@@ -436,9 +436,12 @@ namespace ompl_pushr
                                          const RigidMotion &pusher, double friction, double limitSurfaceRadius,
                                          double duration)
     {
-        if (contact.count == 0)
-            return {};
-        return ModeSolver(contact, blockX, blockY, pusher, friction, limitSurfaceRadius, duration).solve();
+        QuasistaticPush push;
+        if (contact.count > 0)
+            push = ModeSolver(contact, blockX, blockY, pusher, friction, limitSurfaceRadius, duration).solve();
+        push.block.x = blockX;
+        push.block.y = blockY;
+        return push;
     }
 
     Pose2 integrateRigidMotion(const Pose2 &pose, const RigidMotion &motion, double duration)

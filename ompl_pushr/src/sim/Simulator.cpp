@@ -147,10 +147,7 @@ namespace ompl_pushr
                     ++unresolvedContacts_;
                 if (push.mode == PushMode::Free)
                     continue;
-                RigidMotion motion = push.block;
-                motion.x = block.pose.x;
-                motion.y = block.pose.y;
-                block.pose = integrateRigidMotion(block.pose, motion, duration);
+                block.pose = integrateRigidMotion(block.pose, push.block, duration);
                 block.mode = push.mode;
                 block.pusher = static_cast<int>(i);
             }

@@ -39,7 +39,7 @@ namespace ompl_pushr
        Determinism and ties: assignments of equal cost come in AssignmentEnumerator's order (nearest
        the identity robot k -> task k first); the first conflict is the earliest, vertex before block
        before edge, lower robot indices first; the high-level focal list prefers fewer conflicts, then
-       lower cost, then the newer node; the low-level focal list fewer conflicts, then lower f, then
+       lower cost, then the older node; the low-level focal list fewer conflicts, then lower f, then
        later time.
 
        @par External documentation

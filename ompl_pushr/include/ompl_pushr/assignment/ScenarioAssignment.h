@@ -20,6 +20,9 @@ namespace ompl_pushr
         double cellSize{0.0};       ///< metres; 0 = 1 / scenario.scale, as the original
         /** \brief A block's cell is an obstacle for the other robots until it is collected. */
         bool blocksAreObstacles{true};
+        /** \brief The original library's objective: waiting at the goal is free
+            (TaskAssignmentProblem::goalWaitsFree); off = a robot costs the time it comes to rest. */
+        bool goalWaitsFree{false};
         /** \brief Assignments (ECBS-TA root nodes) opened per round at most; 0 = no limit. */
         unsigned int maxAssignments{0};
     };

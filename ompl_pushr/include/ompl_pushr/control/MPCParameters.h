@@ -96,8 +96,8 @@ namespace ompl_pushr
         ///@{
         /** \brief a_cte: weight of the cross-track error (sum over steps of |lateral offset|, metres). */
         double crossTrackWeight{200.0};
-        /** \brief a_time: weight of the timing error (sum over steps of squared metres of progress
-            ahead of or behind the plan's schedule). */
+        /** \brief a_time: weight of the timing error (sum over steps of the squared lateness, in metres of
+            plan at speed v, of the rollout against the plan's schedule). */
         double timingWeight{20.0};
         /** \brief a_col: weight of the proximity to the other robots. */
         double collisionWeight{15.0};

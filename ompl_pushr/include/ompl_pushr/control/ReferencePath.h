@@ -93,6 +93,11 @@ namespace ompl_pushr
         /** \brief Index of the sample nearest to (x, y) among [first, last] (the first one on ties). */
         std::size_t nearestSample(double x, double y, std::size_t first, std::size_t last) const;
 
+        /** \brief A sample in [first, last] nearest to (x, y), found by walking from \e hint while the distance
+            drops: the nearest one when the point lies closer to the path than the path's radius of curvature
+            (the MPC's rollouts do), at a few distance evaluations instead of a scan. */
+        std::size_t descendToNearest(double x, double y, std::size_t hint, std::size_t first, std::size_t last) const;
+
         /** \brief The first sample in [first, last] whose arc length reaches \e arcLength, else \e last. */
         std::size_t sampleAtArcLength(double arcLength, std::size_t first, std::size_t last) const;
 

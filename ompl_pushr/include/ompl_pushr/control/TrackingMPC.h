@@ -69,28 +69,34 @@ namespace ompl_pushr
 
         @par Short description
         Every call scores each sequence of a fixed ControlLibrary, rolled out from the robot's pose over
-        N steps of dt, by
-        a_cte J_cte + a_time J_time + a_col J_col (eq. 1) and returns the first control of the cheapest:
-        - J_cte: sum over the steps of the lateral offset from the plan (MPCParameters::crossTrackModel);
-        - J_time: sum over the steps of (s_plan(t + j dt - offset) - s_j)^2, the arc length the plan's
-          schedule has covered at that step's time minus the rollout's progress along the plan. This is
-          eq. 2's "reference along-track error as a function of time resulting from the robot's planned
-          path" minus the rollout's own; with constant plan speed it equals the original's
-          v (t_r - j dt - t_now) - ate_j term, and it stays right through waits (the schedule is flat
-          there) where a single time stamp per reference point would not. Progress beyond the end of the
-          current gear run counts as arriving at it, since the robot stops there;
+        N steps of dt, by a_cte J_cte + a_time J_time + a_col J_col (eq. 1) and returns the first control
+        of the cheapest:
+        - J_cte: sum over the steps of the lateral offset from the plan (MPCParameters::crossTrackModel:
+          at the plan sample nearest to each rollout pose, or the original's line through the reference
+          point);
+        - J_time: sum over the steps of (v * lateness)^2, where lateness is the step's time (minus
+          MPCParameters::timingOffset) minus the time the plan's schedule is where the rollout is (zero
+          anywhere inside a wait there, negative when early). With a plan at constant speed v this is the
+          original's v (t_r - j dt - t_now) - ate_j, the paper's eq. 2 (reference along-track error "as a
+          function of time resulting from the robot's planned path" minus the rollout's), and unlike a
+          distance it keeps growing for a robot that is stuck behind: no deadlock after the plan ends;
         - J_col: sum over the steps and the other robots (predicted at constant velocity along their
           heading) of 2 - d / scale within the cutoff (eq. 3 in the original's form).
+        A moving rollout stops where the plan next stops (a wait the plan has not left when the step
+        begins, a cusp, the goal) instead of overshooting it: the receding horizon starts it again once the
+        schedule moves on. So a robot drives onto its wait point and its goal instead of stalling short of
+        them, and leaves a wait exactly when its plan does.
         Sequences whose footprint leaves the workspace (or, optionally, hits a static obstacle) at any step
-        are infeasible; if all are, the one that stays feasible longest is taken.
+        are infeasible; only if all are, the one that stays feasible longest is taken.
 
         The progress point is the plan sample nearest to the robot within a window ahead of the previous
         one (monotone), restricted to the current gear run; the reference point lies d_thr further, clipped
-        at the run's end. At the end of a run (a cusp) the gear changes once the robot is within
-        gearSwitchTolerance of it or has passed it; at the end of the last run the robot has finished.
-        Moving sequences drive at +-v in the run's gear; the stop sequence lets a robot that is ahead of
-        its schedule wait. While the plan up to the reference point pushes a block, the push library
-        (steering within the stable-pushing limit) and the push footprint are used.
+        at the run's end, and bounds the stretch of plan the rollouts are scored against. At the end of a
+        run (a cusp) the gear changes once the robot is within gearSwitchTolerance of it or has passed it;
+        at the end of the last run the robot has finished and stops for good. Moving sequences drive at
+        +-v in the run's gear (reverse rollouts are the forward ones mirrored); the stop sequence lets a
+        robot that is ahead of its schedule wait. While the plan up to the reference point pushes a block,
+        the push library (MPCParameters::pushSteeringLimit) and the push footprint are used.
 
         I/O-free and allocation-free per call (buffers grow only when more robots are reported than ever
         before), so it runs unchanged in the simulator and on the cars (hw_bridge). Not thread-safe: one
@@ -146,9 +152,11 @@ namespace ompl_pushr
 
         /** \brief World pose after step \e step + 1 of sequence \e sequence in the last call (for tests and
             drawings). */
-        const Pose2 &lastRolloutPose(std::size_t sequence, unsigned step) const
+        Pose2 lastRolloutPose(std::size_t sequence, unsigned step) const
         {
-            return rolloutPoses_[sequence * parameters_.horizonSteps + step];
+            Pose2 pose = rolloutPoses_[sequence * parameters_.horizonSteps + step];
+            pose.yaw = normalizeAngle(pose.yaw);
+            return pose;
         }
 
         /** \brief Cost of every sequence in the last call. */

@@ -33,7 +33,7 @@ namespace ompl_pushr
     struct PlanSegment
     {
         SegmentKind kind{SegmentKind::Approach};
-        unsigned round{0};     ///< 0-based assignment round
+        unsigned round{0};      ///< 0-based assignment round
         double startTime{0.0};  ///< s since the plan starts
         double duration{0.0};   ///< s, the segment's makespan
         /** \brief Who made it: "CL-CBS" or "straight". */

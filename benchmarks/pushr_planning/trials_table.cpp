@@ -1,0 +1,151 @@
+/* The paper's simulated evaluation (Tables I-III) for PuSHR, reproduced: each of the eight scenarios is
+   planned once and its plan run in --trials simulated trials with every robot's start perturbed
+   uniformly within --perturb metres. Prints success rate, makespan and minimum distance (mean ± std
+   over the successful trials) beside the paper's PuSHR row (../shared/reference/paper-tables.csv).
+   Same as `pushr simulate SCENARIO --trials N` per scenario. Progress on stderr.
+
+   Usage: pushr_trials_table [--scenarios DIR] [--paper CSV] [--trials N] [--seed S] [--jobs J] [--perturb R] */
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <ompl/util/Console.h>
+
+#include "ompl_pushr/io/ScenarioLoader.h"
+#include "ompl_pushr/pipeline/MonteCarloTrials.h"
+#include "ompl_pushr/pipeline/PushrPlanner.h"
+
+using namespace ompl_pushr;
+
+namespace
+{
+    struct Options
+    {
+        std::string scenarioDir{OMPL_PUSHR_SHARED_SCENARIO_DIR};
+        std::string paperTables{OMPL_PUSHR_PAPER_TABLES};
+        MonteCarloOptions trials;
+    };
+
+    Options parse(int argc, char **argv)
+    {
+        Options options;
+        for (int k = 1; k < argc; ++k)
+        {
+            const bool hasValue = k + 1 < argc;
+            if (std::strcmp(argv[k], "--scenarios") == 0 && hasValue)
+                options.scenarioDir = argv[++k];
+            else if (std::strcmp(argv[k], "--paper") == 0 && hasValue)
+                options.paperTables = argv[++k];
+            else if (std::strcmp(argv[k], "--trials") == 0 && hasValue)
+                options.trials.trials = std::strtoul(argv[++k], nullptr, 10);
+            else if (std::strcmp(argv[k], "--seed") == 0 && hasValue)
+                options.trials.seed = std::strtoull(argv[++k], nullptr, 10);
+            else if (std::strcmp(argv[k], "--jobs") == 0 && hasValue)
+                options.trials.jobs = static_cast<unsigned>(std::strtoul(argv[++k], nullptr, 10));
+            else if (std::strcmp(argv[k], "--perturb") == 0 && hasValue)
+                options.trials.perturbRadius = std::strtod(argv[++k], nullptr);
+            else
+            {
+                std::fprintf(stderr,
+                             "usage: pushr_trials_table [--scenarios DIR] [--paper CSV] [--trials N] "
+                             "[--seed S] [--jobs J] [--perturb R]\n");
+                std::exit(2);
+            }
+        }
+        if (options.trials.trials == 0 || options.trials.jobs == 0)
+        {
+            std::fprintf(stderr, "pushr_trials_table: --trials and --jobs must be at least 1\n");
+            std::exit(2);
+        }
+        return options;
+    }
+
+    /** metric -> scenario -> value of the PuSHR row. */
+    std::map<std::string, std::map<std::string, std::string>> readPaperRow(const std::string &path)
+    {
+        std::map<std::string, std::map<std::string, std::string>> row;
+        std::ifstream in(path);
+        std::string line;
+        std::vector<std::string> header;
+        while (std::getline(in, line))
+        {
+            std::vector<std::string> cells;
+            std::stringstream fields(line);
+            for (std::string cell; std::getline(fields, cell, ',');)
+                cells.push_back(cell);
+            if (header.empty())
+            {
+                header = cells;
+                continue;
+            }
+            if (cells.size() < 2 || cells[1] != "PuSHR")
+                continue;
+            for (std::size_t c = 2; c < cells.size() && c < header.size(); ++c)
+                row[cells[0]][header[c]] = cells[c];
+        }
+        return row;
+    }
+
+    std::string paper(const std::map<std::string, std::map<std::string, std::string>> &row, const std::string &metric,
+                      const std::string &scenario)
+    {
+        const auto m = row.find(metric);
+        if (m == row.end())
+            return "?";
+        const auto s = m->second.find(scenario);
+        return s == m->second.end() || s->second.empty() ? "n/a" : s->second;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    Options options = parse(argc, argv);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const auto paperRow = readPaperRow(options.paperTables);
+    const std::vector<std::pair<std::string, std::string>> scenarios = {
+        {"ex1", "S2.a"}, {"ex4", "S2.b"}, {"ex2", "S3.a"}, {"ex5", "S3.b"},
+        {"ex9", "S3.c"}, {"ex3", "S4.a"}, {"ex6", "S4.b"}, {"ex8", "S4.c"}};
+
+    std::printf(
+        "PuSHR, %zu simulated trials per scenario, starts perturbed within %.2f m (seed %llu); "
+        "ours vs the paper's PuSHR row\n\n",
+        options.trials.trials, options.trials.perturbRadius, static_cast<unsigned long long>(options.trials.seed));
+    std::printf(
+        "| scenario | file | success (ours) | success (paper) | makespan s (ours) | makespan s (paper) | "
+        "min distance m (ours) | min distance m (paper) | plan makespan s | planning s |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    bool allMet = true;
+    const PushrPlanner planner;
+    for (const auto &[file, name] : scenarios)
+    {
+        const Scenario scenario = loadScenario(options.scenarioDir + "/" + file + ".yaml");
+        const Plan plan = planner.plan(scenario);
+        if (!plan.solved() || !plan.valid)
+        {
+            std::printf("| %s | %s | planning %s: %s |\n", name.c_str(), file.c_str(), toString(plan.status),
+                        plan.message.c_str());
+            allMet = false;
+            continue;
+        }
+        options.trials.progress = [&, file = file](std::size_t finished, std::size_t total)
+        { std::fprintf(stderr, "\r%s: trial %zu/%zu   ", file.c_str(), finished, total); };
+        const MonteCarloSummary summary = runTrials(plan, scenario, options.trials);
+        std::fprintf(stderr, "\r%*s\r", 40, "");
+        allMet = allMet && summary.successRate >= 0.95;
+        std::printf("| %s | %s | %.2f | %s | %.2f ± %.2f | %s ± %s | %.2f ± %.2f | %s ± %s | %.2f | %.3f |\n",
+                    name.c_str(), file.c_str(), summary.successRate, paper(paperRow, "success_rate", name).c_str(),
+                    summary.makespanMean, summary.makespanStd, paper(paperRow, "makespan_mean_s", name).c_str(),
+                    paper(paperRow, "makespan_std_s", name).c_str(), summary.minDistanceMean, summary.minDistanceStd,
+                    paper(paperRow, "min_distance_mean_m", name).c_str(),
+                    paper(paperRow, "min_distance_std_m", name).c_str(), plan.makespan, plan.planningTime);
+        std::fflush(stdout);
+    }
+    return allMet ? 0 : 1;
+}

@@ -1,0 +1,177 @@
+// `pushr assign` as a user runs it: a subprocess on PuSHR scenarios and ECBS-TA instances, its exit
+// code, its JSON and the original-schema file it writes.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+namespace
+{
+    namespace fs = std::filesystem;
+
+    const std::string kScenarios = OMPL_PUSHR_SOURCE_DIR "/../shared/scenarios/pushr/";
+    const std::string kInstances = OMPL_PUSHR_SOURCE_DIR "/../shared/benchmarks/ecbs_ta/";
+
+    struct CommandRun
+    {
+        int exitCode{-1};
+        std::string out;
+        std::string err;
+
+        nlohmann::json json() const { return nlohmann::json::parse(out); }
+    };
+
+    std::string shellQuoted(const std::string &argument)
+    {
+        std::string result = "'";
+        for (const char c : argument)
+            result += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return result + "'";
+    }
+
+    std::string slurp(const fs::path &path)
+    {
+        std::ifstream in(path);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+
+    class AssignCommand : public ::testing::Test
+    {
+    protected:
+        void SetUp() override
+        {
+            directory_ = fs::temp_directory_path() / ("ompl_pushr_assign_cli_" + std::to_string(::getpid()) + "_" +
+                                                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
+            fs::create_directories(directory_);
+        }
+        void TearDown() override { fs::remove_all(directory_); }
+
+        CommandRun run(const std::vector<std::string> &arguments) const
+        {
+            std::string command = shellQuoted(OMPL_PUSHR_BINARY_DIR "/bin/pushr") + " assign";
+            for (const auto &argument : arguments)
+                command += " " + shellQuoted(argument);
+            const fs::path out = directory_ / "stdout";
+            const fs::path err = directory_ / "stderr";
+            command += " >" + shellQuoted(out.string()) + " 2>" + shellQuoted(err.string()) + " </dev/null";
+            const int status = std::system(command.c_str());
+            CommandRun result;
+            result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+            result.out = slurp(out);
+            result.err = slurp(err);
+            return result;
+        }
+
+        std::string write(const std::string &name, const std::string &content) const
+        {
+            const fs::path path = directory_ / name;
+            std::ofstream(path) << content;
+            return path.string();
+        }
+
+        fs::path directory_;
+    };
+}  // namespace
+
+TEST_F(AssignCommand, PrintsTheOptimalAssignmentOfAScenarioAsJson)
+{
+    const CommandRun result = run({kScenarios + "ex6.yaml", "--json"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const nlohmann::json json = result.json();
+    EXPECT_EQ(json["status"], "solved");
+    EXPECT_EQ(json["input_format"], "pushr");
+    ASSERT_EQ(json["assignment"].size(), 4u);
+    // pushr-code.md §4: car1 -> task3, car2 -> task1, car3 -> task4, car4 -> task2 (0-based below).
+    const std::vector<std::vector<int>> expected{{2}, {0}, {3}, {1}};
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+        EXPECT_EQ(json["assignment"][i]["robot"], i);
+        EXPECT_EQ(json["assignment"][i]["tasks"].get<std::vector<int>>(), expected[i]);
+    }
+    EXPECT_EQ(json["rounds"][0]["assignment_cost"], 68.0);
+    EXPECT_GE(json["cost"].get<double>(), 68.0);
+    EXPECT_LE(json["cost"].get<double>(), 1.3 * 68.0);
+    EXPECT_GE(json["runtime_s"].get<double>(), 0.0);
+    EXPECT_EQ(json["rounds"][0]["paths"].size(), 4u);
+}
+
+TEST_F(AssignCommand, AssignsInRoundsWhenBlocksOutnumberRobots)
+{
+    const CommandRun result = run({kScenarios + "ex9.yaml", "--json", "--w", "1.0"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const nlohmann::json json = result.json();
+    EXPECT_EQ(json["rounds"].size(), 2u);
+    EXPECT_EQ(json["assignment"][0]["tasks"].get<std::vector<int>>(), (std::vector<int>{0, 3}));
+    EXPECT_EQ(json["assignment"][1]["tasks"].get<std::vector<int>>(), (std::vector<int>{1}));
+    EXPECT_EQ(json["assignment"][2]["tasks"].get<std::vector<int>>(), (std::vector<int>{2}));
+    EXPECT_EQ(json["cost"], 72.0);
+}
+
+TEST_F(AssignCommand, PrintsATextReportWithPathsAndRanking)
+{
+    const CommandRun result = run({kScenarios + "ex8.yaml", "--rank"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.out.find("car1 -> idle"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("car3 -> task1"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("grid paths:"), std::string::npos);
+    EXPECT_NE(result.out.find("ranking: 24 assignments; cheapest 47"), std::string::npos) << result.out;
+}
+
+TEST_F(AssignCommand, SolvesAnEcbsTaInstanceAndWritesTheOriginalSchema)
+{
+    const std::string output = (directory_ / "solution.yaml").string();
+    const CommandRun result =
+        run({kInstances + "u_map_8by8_obst12_agents19_ex0.yaml", "--json", "--output", output});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const nlohmann::json json = result.json();
+    EXPECT_EQ(json["status"], "solved");
+    EXPECT_EQ(json["input_format"], "ecbs_ta");
+    EXPECT_EQ(json["objective"], "original");
+    EXPECT_EQ(json["assignment"].size(), 19u);
+    std::set<int> goals;
+    for (const auto &entry : json["assignment"])
+    {
+        ASSERT_EQ(entry["tasks"].size(), 1u);
+        goals.insert(entry["tasks"][0].get<int>());
+    }
+    EXPECT_EQ(goals.size(), 19u);  // every agent its own goal
+    EXPECT_LE(json["cost"].get<double>(), 1.3 * json["lower_bound"].get<double>() + 1e-9);
+    const YAML::Node written = YAML::LoadFile(output);
+    EXPECT_EQ(written["statistics"]["cost"].as<long>(), json["cost"].get<long>());
+    EXPECT_EQ(written["schedule"].size(), 19u);
+}
+
+TEST_F(AssignCommand, BadInputIsOneLineAndExitCodeOne)
+{
+    const std::string bad = write("bad.yaml", "map:\n  dimensions: [4, 4]\nagents:\n- {start: [9, 9], goal: [0, 0]}\n");
+    const CommandRun result = run({bad, "--json"});
+    EXPECT_EQ(result.exitCode, 1);
+    EXPECT_NE(result.err.find("agents[0].start"), std::string::npos) << result.err;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_EQ(run({(directory_ / "missing.yaml").string()}).exitCode, 1);
+    EXPECT_EQ(run({kScenarios + "ex1.yaml", "--w", "0.5"}).exitCode, 2);
+    EXPECT_EQ(run({kScenarios + "ex1.yaml", "--output", "x.yaml"}).exitCode, 2);
+}
+
+TEST_F(AssignCommand, UnsolvableInstanceExitsThreeWithItsStatus)
+{
+    // Two agents that must swap ends of a dead-end corridor.
+    const std::string swap =
+        write("swap.yaml", "map:\n  dimensions: [3, 1]\n  obstacles: []\nagents:\n- {name: a, start: [0, 0], goal: "
+                           "[2, 0]}\n- {name: b, start: [2, 0], goal: [0, 0]}\n");
+    const CommandRun result = run({swap, "--json", "--time-limit", "1"});
+    EXPECT_EQ(result.exitCode, 3) << result.err;
+    const nlohmann::json json = result.json();
+    EXPECT_TRUE(json["status"] == "timeout" || json["status"] == "infeasible") << json.dump();
+}
