@@ -125,9 +125,10 @@ namespace
         for (const Run &run : runs)
             groups[run.group].push_back(&run);
         std::cout << "ECBS-TA, w = " << w << ", time limit " << timeLimit << " s\n"
-                  << std::left << std::setw(36) << "group" << std::right << std::setw(8) << "solved"
-                  << std::setw(12) << "median s" << std::setw(12) << "max s" << std::setw(11) << "mean cost"
-                  << std::setw(13) << "max cost/LB" << "\n";
+                  << std::left << std::setw(36) << "group" << std::right << std::setw(8) << "solved" << std::setw(12)
+                  << "median s" << std::setw(12) << "max s" << std::setw(11) << "mean cost" << std::setw(13)
+                  << "max cost/LB"
+                  << "\n";
         std::size_t solvedTotal = 0;
         for (const auto &[name, members] : groups)
         {

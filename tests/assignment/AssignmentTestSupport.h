@@ -108,8 +108,8 @@ namespace ompl_pushr::test
                     while (reached < waypoints.size() && path[t - 1] == waypoints[reached])
                         ++reached;
                     const bool complete = reached == waypoints.size();
-                    const bool waitFree = complete && path[t] == path[t - 1] &&
-                                          (waypoints.empty() || path[t] == waypoints.back());
+                    const bool waitFree =
+                        complete && path[t] == path[t - 1] && (waypoints.empty() || path[t] == waypoints.back());
                     cost += waitFree ? 0 : 1;
                 }
             }

@@ -148,9 +148,9 @@ TEST(EcbsTaFormat, WritesTheOriginalOutputSchema)
 TEST(EcbsTaFormat, SolvesEveryBenchmarkFamilyOnItsSmallestInstance)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    for (const char *name : {"u_map_8by8_obst12_agents19_ex0", "g5_map_32by32_obst204_agents20_ex0",
-                             "l_map_32by32_obst204_agents20_ex0", "nm_N5M10_map_8by8_ex0", "nm_N10M5_map_8by8_ex0",
-                             "nm_N30M20_map_32by32_ex0"})
+    for (const char *name :
+         {"u_map_8by8_obst12_agents19_ex0", "g5_map_32by32_obst204_agents20_ex0", "l_map_32by32_obst204_agents20_ex0",
+          "nm_N5M10_map_8by8_ex0", "nm_N10M5_map_8by8_ex0", "nm_N30M20_map_32by32_ex0"})
     {
         const EcbsTaInstance instance = loadEcbsTaInstance(kInstances + name + ".yaml");
         for (bool goalWaitsFree : {false, true})

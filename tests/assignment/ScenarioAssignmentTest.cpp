@@ -26,9 +26,9 @@ namespace
         double cost;
     };
     const std::map<std::string, Expected> kFirstRound = {
-        {"ex1", {{0, 1}, 40}},        {"ex4", {{1, 0}, 64}},           {"ex2", {{1, 2, 0}, 55}},
-        {"ex5", {{2, 0, 1}, 49}},     {"ex9", {{0, 1, 2}, 52}},        {"ex3", {{1, 2, 0, 3}, 68}},
-        {"ex6", {{2, 0, 3, 1}, 68}},  {"ex8", {{-1, 1, 0, 2}, 47}},
+        {"ex1", {{0, 1}, 40}},       {"ex4", {{1, 0}, 64}},        {"ex2", {{1, 2, 0}, 55}},
+        {"ex5", {{2, 0, 1}, 49}},    {"ex9", {{0, 1, 2}, 52}},     {"ex3", {{1, 2, 0, 3}, 68}},
+        {"ex6", {{2, 0, 3, 1}, 68}}, {"ex8", {{-1, 1, 0, 2}, 47}},
     };
 
     ScenarioAssignment assign(const Scenario &scenario, double w)
@@ -154,7 +154,8 @@ TEST(ScenarioAssignment, FewerRobotsThanBlocksAssignsInRoundsFromTheGoalCells)
 TEST(ScenarioAssignment, RankingStartsAtTheOptimumAndHasAMedian)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    for (const auto &[name, count] : std::map<std::string, std::size_t>{{"ex1", 2}, {"ex3", 24}, {"ex8", 24}, {"ex9", 72}})
+    for (const auto &[name, count] :
+         std::map<std::string, std::size_t>{{"ex1", 2}, {"ex3", 24}, {"ex8", 24}, {"ex9", 72}})
     {
         const Scenario scenario = loadScenario(kScenarios + name + ".yaml");
         const std::vector<RankedAssignment> ranking = rankAssignments(scenario);

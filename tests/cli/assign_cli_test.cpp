@@ -131,8 +131,7 @@ TEST_F(AssignCommand, PrintsATextReportWithPathsAndRanking)
 TEST_F(AssignCommand, SolvesAnEcbsTaInstanceAndWritesTheOriginalSchema)
 {
     const std::string output = (directory_ / "solution.yaml").string();
-    const CommandRun result =
-        run({kInstances + "u_map_8by8_obst12_agents19_ex0.yaml", "--json", "--output", output});
+    const CommandRun result = run({kInstances + "u_map_8by8_obst12_agents19_ex0.yaml", "--json", "--output", output});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = result.json();
     EXPECT_EQ(json["status"], "solved");
@@ -168,8 +167,9 @@ TEST_F(AssignCommand, UnsolvableInstanceExitsThreeWithItsStatus)
 {
     // Two agents that must swap ends of a dead-end corridor.
     const std::string swap =
-        write("swap.yaml", "map:\n  dimensions: [3, 1]\n  obstacles: []\nagents:\n- {name: a, start: [0, 0], goal: "
-                           "[2, 0]}\n- {name: b, start: [2, 0], goal: [0, 0]}\n");
+        write("swap.yaml",
+              "map:\n  dimensions: [3, 1]\n  obstacles: []\nagents:\n- {name: a, start: [0, 0], goal: "
+              "[2, 0]}\n- {name: b, start: [2, 0], goal: [0, 0]}\n");
     const CommandRun result = run({swap, "--json", "--time-limit", "1"});
     EXPECT_EQ(result.exitCode, 3) << result.err;
     const nlohmann::json json = result.json();

@@ -45,13 +45,21 @@ namespace ompl_pushr::test
         return mushrArena(starts, goals);
     }
 
+    /** Ten cars crossing the centre of a slightly larger arena: far too many conflicts for a second. */
+    inline MultiRobotProblem congestedCrossing()
+    {
+        MultiRobotProblem problem = crossing(10, 1.8);
+        problem.environment.bounds = {-0.5, 0.5, 4.5, 5.5};
+        return problem;
+    }
+
     /** A CL-CBS benchmark instance with the original's car (benchmarks/README.md): r = 3 m, 2.118 m
         per 1 s step, 2 m ahead / 1 m behind / 2 m wide, point obstacles of radius 0.8 m, only the
         axle kept in the map; the files' clockwise yaw becomes counter-clockwise. */
     inline MultiRobotProblem clcbsBenchmark(const std::string &relativePath)
     {
-        const YAML::Node root = YAML::LoadFile(std::string(OMPL_PUSHR_SOURCE_DIR) + "/../shared/benchmarks/clcbs/" +
-                                               relativePath);
+        const YAML::Node root =
+            YAML::LoadFile(std::string(OMPL_PUSHR_SOURCE_DIR) + "/../shared/benchmarks/clcbs/" + relativePath);
         MultiRobotProblem problem;
         problem.environment.bounds = {0.0, 0.0, root["map"]["dimensions"][0].as<double>(),
                                       root["map"]["dimensions"][1].as<double>()};

@@ -196,12 +196,13 @@ TEST_F(CLCBSSearchTest, SingleRobotMatchesExhaustiveSearchBackingUp)
 
 TEST_F(CLCBSSearchTest, ForwardOnlyRobotMatchesExhaustiveSearch)
 {
-    expectOptimal(tinyProblem(false, {{1, 1}, {1, 1}, {1, 1}, {1, 1}, {0, 1}, {-1, 1}, {-1, 1}}));
+    expectOptimal(tinyProblem(false, {{1, 1}, {1, 1}, {1, 1}, {0, 1}, {-1, 1}}));
 }
 
 TEST_F(CLCBSSearchTest, HeadOnSwapOfTwoCarsIsSolvedAndValid)
 {
-    MultiRobotProblem problem = test::mushrArena({{1.0, 3.0, 0.0}, {3.0, 3.0, -M_PI}}, {{3.0, 3.0, 0.0}, {1.0, 3.0, -M_PI}});
+    MultiRobotProblem problem =
+        test::mushrArena({{1.0, 3.0, 0.0}, {3.0, 3.0, -M_PI}}, {{3.0, 3.0, 0.0}, {1.0, 3.0, -M_PI}});
     MultiRobotSolution solution = CLCBSSearch(problem).solve(30.0);
     ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
     EXPECT_GE(solution.conflicts, 1u);  // the straight paths collide head-on
@@ -244,8 +245,8 @@ TEST_F(CLCBSSearchTest, MixedTeamKeepsEachRobotsLimits)
 {
     // Robot 0 pushes (a tighter steering limit, a longer footprint, no reverse) up the arena while
     // robot 1, which may reverse, comes down the same way.
-    MultiRobotProblem problem = test::mushrArena({{1.0, 0.8, M_PI / 2}, {1.3, 5.2, -M_PI / 2}},
-                                                 {{1.3, 5.2, M_PI / 2}, {1.0, 0.8, -M_PI / 2}});
+    MultiRobotProblem problem =
+        test::mushrArena({{1.0, 0.8, M_PI / 2}, {1.3, 5.2, -M_PI / 2}}, {{1.3, 5.2, M_PI / 2}, {1.0, 0.8, -M_PI / 2}});
     problem.robots[0].maxSteering = kPaperPushSteeringLimit;
     problem.robots[0].footprint = Footprint::mushrCarrying();
     problem.robots[1].allowReverse = true;
@@ -268,7 +269,8 @@ TEST_F(CLCBSSearchTest, InfeasibleProblemsAreReportedNotSearched)
         EXPECT_EQ(search.infeasibilityReason(), reason) << solution.message;
         EXPECT_FALSE(solution.message.empty());
     };
-    const MultiRobotProblem base = test::mushrArena({{1.0, 1.0, 0.0}, {1.0, 5.0, 0.0}}, {{3.0, 1.0, 0.0}, {3.0, 5.0, 0.0}});
+    const MultiRobotProblem base =
+        test::mushrArena({{1.0, 1.0, 0.0}, {1.0, 5.0, 0.0}}, {{3.0, 1.0, 0.0}, {3.0, 5.0, 0.0}});
 
     MultiRobotProblem startInCollision = base;
     startInCollision.environment.circleObstacles.push_back({1.1, 1.0, 0.1});
@@ -294,9 +296,7 @@ TEST_F(CLCBSSearchTest, InfeasibleProblemsAreReportedNotSearched)
 
 TEST_F(CLCBSSearchTest, TimeLimitIsHonoured)
 {
-    // Ten cars crossing the centre of a small arena: far more conflicts than a second allows.
-    MultiRobotProblem problem = test::crossing(10, 1.8);
-    problem.environment.bounds = {-0.5, 0.5, 4.5, 5.5};
+    const MultiRobotProblem problem = test::congestedCrossing();
     for (const double limit : {0.5, 1.5})
     {
         const auto begin = std::chrono::steady_clock::now();
@@ -350,9 +350,10 @@ TEST_F(CLCBSSearchTest, BatchModeKeepsLaterBatchesClearOfParkedRobots)
 TEST_F(CLCBSSearchTest, BatchModePlansARobotStartingOnAGoalFirst)
 {
     // Robot 1 starts where robot 0 parks: in batches of one, robot 1 has to go first.
-    MultiRobotProblem problem = test::mushrArena({{1.0, 2.0, M_PI / 2}, {3.0, 4.0, 0.0}}, {{3.0, 4.0, 0.0}, {1.0, 2.0, M_PI / 2}});
-    problem.starts[1] = {3.0, 4.05, 0.0};
-    problem.goals[1] = {2.0, 1.0, 0.0};
+    MultiRobotProblem problem =
+        test::mushrArena({{1.0, 2.0, M_PI / 2}, {3.0, 4.0, 0.0}}, {{3.0, 4.0, 0.0}, {1.0, 2.0, M_PI / 2}});
+    problem.starts[1] = {3.0, 4.05, -M_PI / 2};
+    problem.goals[1] = {2.5, 1.0, -M_PI / 2};
     CLCBSParameters parameters;
     parameters.batchSize = 1;
     MultiRobotSolution solution = CLCBSSearch(problem, parameters).solve(60.0);

@@ -193,7 +193,7 @@ TEST_F(MultiRobotOmplTest, PlannerStatusesNameTheProblem)
     starts.setPlanner(std::make_shared<PrioritizedPlanner>(starts.getSpaceInformation()));
     EXPECT_EQ(starts.solve(10.0), ob::PlannerStatus::INVALID_START);
 
-    MultiRobotSetup crowded(test::crossing(10, 1.8));
+    MultiRobotSetup crowded(test::congestedCrossing());
     crowded.setPlanner(std::make_shared<CLCBS>(crowded.getSpaceInformation()));
     EXPECT_EQ(crowded.solve(0.3), ob::PlannerStatus::TIMEOUT);
 }

@@ -88,9 +88,10 @@ namespace ompl_pushr::cli
                 for (std::size_t i = 0; i < solution.taskOfRobot.size(); ++i)
                 {
                     const int task = solution.taskOfRobot[i];
-                    assignment.push_back({{"robot", i},
-                                          {"name", instance.agents[i].name},
-                                          {"tasks", task >= 0 ? nlohmann::json::array({task}) : nlohmann::json::array()}});
+                    assignment.push_back(
+                        {{"robot", i},
+                         {"name", instance.agents[i].name},
+                         {"tasks", task >= 0 ? nlohmann::json::array({task}) : nlohmann::json::array()}});
                 }
                 nlohmann::json goalsJson = nlohmann::json::array();
                 for (const GridCell &goal : goals)
@@ -120,9 +121,9 @@ namespace ompl_pushr::cli
                       << instance.width << " x " << instance.height << " map, " << instance.obstacles.size()
                       << " obstacles\n"
                       << solver.getName() << " (w = " << settings.w << ", "
-                      << (goalWaitsFree ? "waits at the goal free" : "cost = rest time") << "): "
-                      << toString(solution.status) << " in " << std::fixed << std::setprecision(4) << solution.runtime
-                      << " s" << std::defaultfloat << "\n";
+                      << (goalWaitsFree ? "waits at the goal free" : "cost = rest time")
+                      << "): " << toString(solution.status) << " in " << std::fixed << std::setprecision(4)
+                      << solution.runtime << " s" << std::defaultfloat << "\n";
             if (!solution.solved())
             {
                 std::cout << "  " << solution.message << "\n";
@@ -169,8 +170,7 @@ namespace ompl_pushr::cli
             {
                 nlohmann::json assignment = nlohmann::json::array();
                 for (std::size_t i = 0; i < scenario.robotCount(); ++i)
-                    assignment.push_back(
-                        {{"robot", i}, {"name", robotName(i)}, {"tasks", result.blocksOfRobot[i]}});
+                    assignment.push_back({{"robot", i}, {"name", robotName(i)}, {"tasks", result.blocksOfRobot[i]}});
                 nlohmann::json rounds = nlohmann::json::array();
                 for (const AssignmentRound &round : result.rounds)
                     rounds.push_back({{"task_of_robot", round.taskOfRobot},
@@ -250,9 +250,9 @@ namespace ompl_pushr::cli
                     }
                     return text;
                 };
-                std::cout << "ranking: " << ranking.size() << " assignments; cheapest " << ranking.front().cost
-                          << " (" << describe(ranking.front()) << "), median " << median.cost << " ("
-                          << describe(median) << "), dearest " << ranking.back().cost << "\n";
+                std::cout << "ranking: " << ranking.size() << " assignments; cheapest " << ranking.front().cost << " ("
+                          << describe(ranking.front()) << "), median " << median.cost << " (" << describe(median)
+                          << "), dearest " << ranking.back().cost << "\n";
             }
             return exitCodeOf(result.status);
         }
@@ -281,38 +281,37 @@ namespace ompl_pushr::cli
         po::options_description all;
         all.add(visible).add_options()("input", po::value<std::string>()->required(), "input file");
 
-        return runGuarded(
-            "assign", visible,
-            [&]
-            {
-                const po::variables_map values = parseArguments(arguments, all, {"input"});
-                if (values.count("help") != 0)
-                {
-                    std::cout << visible << "\n";
-                    return static_cast<int>(kExitOk);
-                }
-                settings.json = values.count("json") != 0;
-                settings.rank = values.count("rank") != 0;
-                if (!(settings.w >= 1.0))
-                    throw po::error("--w must be at least 1");
-                if (!(settings.timeLimit > 0.0))
-                    throw po::error("--time-limit must be positive");
-                if (!(settings.cellSize >= 0.0))
-                    throw po::error("--cell-size must not be negative");
-                if (settings.objective != "auto" && settings.objective != "rest-time" &&
-                    settings.objective != "original")
-                    throw po::error("--objective must be auto, rest-time or original");
-                const std::string path = values["input"].as<std::string>();
-                const std::string text = readText(path);
-                if (looksLikeEcbsTaInstance(text))
-                {
-                    if (settings.rank)
-                        throw po::error("--rank needs a PuSHR scenario");
-                    return assignInstance(path, text, settings);
-                }
-                if (!settings.outputPath.empty())
-                    throw po::error("--output needs an ECBS-TA instance");
-                return assignPushrScenario(path, settings);
-            });
+        return runGuarded("assign", visible,
+                          [&]
+                          {
+                              const po::variables_map values = parseArguments(arguments, all, {"input"});
+                              if (values.count("help") != 0)
+                              {
+                                  std::cout << visible << "\n";
+                                  return static_cast<int>(kExitOk);
+                              }
+                              settings.json = values.count("json") != 0;
+                              settings.rank = values.count("rank") != 0;
+                              if (!(settings.w >= 1.0))
+                                  throw po::error("--w must be at least 1");
+                              if (!(settings.timeLimit > 0.0))
+                                  throw po::error("--time-limit must be positive");
+                              if (!(settings.cellSize >= 0.0))
+                                  throw po::error("--cell-size must not be negative");
+                              if (settings.objective != "auto" && settings.objective != "rest-time" &&
+                                  settings.objective != "original")
+                                  throw po::error("--objective must be auto, rest-time or original");
+                              const std::string path = values["input"].as<std::string>();
+                              const std::string text = readText(path);
+                              if (looksLikeEcbsTaInstance(text))
+                              {
+                                  if (settings.rank)
+                                      throw po::error("--rank needs a PuSHR scenario");
+                                  return assignInstance(path, text, settings);
+                              }
+                              if (!settings.outputPath.empty())
+                                  throw po::error("--output needs an ECBS-TA instance");
+                              return assignPushrScenario(path, settings);
+                          });
     }
 }  // namespace ompl_pushr::cli

@@ -19,11 +19,10 @@ namespace ompl_pushr
         // such vertices never become reachable again.
         using FlowGraph = boost::adjacency_list<
             boost::vecS, boost::vecS, boost::directedS, boost::no_property,
-            boost::property<
-                boost::edge_capacity_t, long,
-                boost::property<boost::edge_residual_capacity_t, long,
-                                boost::property<boost::edge_reverse_t, Traits::edge_descriptor,
-                                                boost::property<boost::edge_weight_t, double>>>>>;
+            boost::property<boost::edge_capacity_t, long,
+                            boost::property<boost::edge_residual_capacity_t, long,
+                                            boost::property<boost::edge_reverse_t, Traits::edge_descriptor,
+                                                            boost::property<boost::edge_weight_t, double>>>>>;
 
         void addArc(FlowGraph &graph, std::size_t from, std::size_t to, double weight)
         {
@@ -43,8 +42,8 @@ namespace ompl_pushr
 
     std::size_t Assignment::size() const
     {
-        return static_cast<std::size_t>(std::count_if(taskOfRobot.begin(), taskOfRobot.end(),
-                                                      [](int task) { return task >= 0; }));
+        return static_cast<std::size_t>(
+            std::count_if(taskOfRobot.begin(), taskOfRobot.end(), [](int task) { return task >= 0; }));
     }
 
     bool AssignmentEnumerator::Later::operator()(const Subproblem &a, const Subproblem &b) const
@@ -57,7 +56,7 @@ namespace ompl_pushr
     }
 
     AssignmentEnumerator::AssignmentEnumerator(std::vector<std::vector<std::int64_t>> costs)
-      : costs_(std::move(costs)), robots_(costs_.size()), tasks_(costs_.empty() ? 0 : costs_.front().size())
+        : costs_(std::move(costs)), robots_(costs_.size()), tasks_(costs_.empty() ? 0 : costs_.front().size())
     {
         for (std::size_t i = 0; i < robots_; ++i)
         {
@@ -182,6 +181,8 @@ namespace ompl_pushr
     {
         while (!queue_.empty() && !queue_.front().solved)
         {
+            if (stop_ && stop_())
+                return;
             std::pop_heap(queue_.begin(), queue_.end(), Later());
             Subproblem subproblem = std::move(queue_.back());
             queue_.pop_back();
@@ -198,6 +199,8 @@ namespace ompl_pushr
         settleFront();
         if (queue_.empty())
             return std::nullopt;
+        if (!queue_.front().solved)
+            return nextCostLowerBound();
         return trueCost(queue_.front().taskOfRobot);
     }
 
@@ -212,7 +215,7 @@ namespace ompl_pushr
     std::optional<Assignment> AssignmentEnumerator::next()
     {
         settleFront();
-        if (queue_.empty())
+        if (queue_.empty() || !queue_.front().solved)
             return std::nullopt;
         std::pop_heap(queue_.begin(), queue_.end(), Later());
         Subproblem best = std::move(queue_.back());

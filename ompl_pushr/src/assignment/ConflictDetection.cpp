@@ -22,7 +22,7 @@ namespace ompl_pushr::ecbsta
     }  // namespace
 
     ConflictScanner::ConflictScanner(std::size_t cellCount)
-      : stamp_(cellCount, -1), owner_(cellCount, -1), count_(cellCount, 0)
+        : stamp_(cellCount, -1), owner_(cellCount, -1), count_(cellCount, 0)
     {
     }
 

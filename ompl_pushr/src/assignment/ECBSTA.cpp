@@ -50,12 +50,12 @@ namespace ompl_pushr
     {
     public:
         Search(const ECBSTA &owner, const ompl::base::PlannerTerminationCondition &ptc)
-          : owner_(owner)
-          , problem_(owner.problem_)
-          , w_(owner.suboptimality_)
-          , ptc_(ptc)
-          , distances_(problem_.grid)
-          , scanner_(problem_.grid->cellCount())
+            : owner_(owner),
+              problem_(owner.problem_),
+              w_(owner.suboptimality_),
+              ptc_(ptc),
+              distances_(problem_.grid),
+              scanner_(problem_.grid->cellCount())
         {
         }
 
@@ -71,9 +71,11 @@ namespace ompl_pushr
             solution.lowLevelExpansions = lowLevelExpansions_;
             solution.assignmentsOpened = rootsOpened_;
             if (solution.solved())
-                OMPL_INFORM("%s: cost %ld (lower bound %ld) after %zu high-level expansions, %zu assignments, %.4f s",
-                            owner_.getName().c_str(), solution.cost, solution.lowerBound, highLevelExpansions_,
-                            rootsOpened_, solution.runtime);
+                OMPL_INFORM(
+                    "%s: cost %ld (lower bound %ld) after %zu high-level expansions (%zu bypasses), %zu "
+                    "assignments, %.4f s",
+                    owner_.getName().c_str(), solution.cost, solution.lowerBound, highLevelExpansions_, bypasses_,
+                    rootsOpened_, solution.runtime);
             else
                 OMPL_INFORM("%s: %s: %s", owner_.getName().c_str(), toString(solution.status),
                             solution.message.c_str());
@@ -163,6 +165,7 @@ namespace ompl_pushr
                         costs_[i][j] = static_cast<std::int64_t>(approach) + tasks_[j].remainingLegs.front();
                 }
             enumerator_ = std::make_unique<AssignmentEnumerator>(costs_);
+            enumerator_->setStopCondition([this] { return ptc_(); });
             const std::size_t required = std::min(robots, taskCount);
             if (enumerator_->assignmentSize() < required)
             {
@@ -187,7 +190,7 @@ namespace ompl_pushr
         void search(TaskAssignmentSolution &solution)
         {
             const unsigned int cap = owner_.maxAssignments_;
-            if (!openNextRoot() && !aborted_)
+            if (!openNextRoot() && !aborted_ && !ptc_())
             {
                 fail(solution, PlanningStatus::Infeasible, "no assignment has paths for every robot");
                 return;
@@ -452,7 +455,7 @@ namespace ompl_pushr
         std::vector<std::vector<std::int64_t>> costs_;
         std::unique_ptr<AssignmentEnumerator> enumerator_;
 
-        std::vector<std::unique_ptr<HighLevelNode>> nodes_;  ///< by id; null once expanded
+        std::vector<std::unique_ptr<HighLevelNode>> nodes_;   ///< by id; null once expanded
         std::set<std::pair<long, std::size_t>> openByBound_;  ///< every open node by lower bound
         std::set<std::pair<long, std::size_t>> waiting_;      ///< open nodes above the threshold, by cost
         std::set<std::tuple<int, long, long>> focal_;         ///< open nodes within it

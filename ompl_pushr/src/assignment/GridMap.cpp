@@ -14,7 +14,7 @@ namespace ompl_pushr
     }
 
     GridMap::GridMap(int width, int height, double cellSize, double originX, double originY)
-      : width_(width), height_(height), cellSize_(cellSize), originX_(originX), originY_(originY)
+        : width_(width), height_(height), cellSize_(cellSize), originX_(originX), originY_(originY)
     {
         if (width < 0 || height < 0)
             throw std::invalid_argument("GridMap: negative dimensions " + std::to_string(width) + " x " +
@@ -55,11 +55,10 @@ namespace ompl_pushr
             {
                 const auto centre = centreOf({x, y});
                 const OrientedBox square{centre[0], centre[1], 0.0, halfSide, halfSide};
-                const bool hit =
-                    std::any_of(boxes.begin(), boxes.end(),
-                                [&](const OrientedBox &box) { return overlaps(square, box); }) ||
-                    std::any_of(circles.begin(), circles.end(),
-                                [&](const Circle &circle) { return overlaps(square, circle); });
+                const bool hit = std::any_of(boxes.begin(), boxes.end(),
+                                             [&](const OrientedBox &box) { return overlaps(square, box); }) ||
+                                 std::any_of(circles.begin(), circles.end(),
+                                             [&](const Circle &circle) { return overlaps(square, circle); });
                 if (hit)
                     setBlocked({x, y});
             }

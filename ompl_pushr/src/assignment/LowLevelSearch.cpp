@@ -28,7 +28,7 @@ namespace ompl_pushr::ecbsta
 
     ReservationTable::ReservationTable(std::size_t cellCount, const PlanSet &plans, std::size_t excluded,
                                        const std::vector<TaskCells> &tasks)
-      : cellCount_(cellCount), restCounts_(cellCount, 0)
+        : cellCount_(cellCount), restCounts_(cellCount, 0)
     {
         for (std::size_t j = 0; j < plans.size(); ++j)
             if (j != excluded && plans[j])
@@ -204,13 +204,10 @@ namespace ompl_pushr::ecbsta
         // node whose conflicts include those with robots passing the cell later, so the focal search
         // prefers to stop where (and when) nobody else needs the cell.
         const auto mayRest = [&](int cell, int waypoint, int time)
-        {
-            return waypoint == waypointCount && (!task || cell == task->finalCell()) && time > lastConstraint(cell);
-        };
+        { return waypoint == waypointCount && (!task || cell == task->finalCell()) && time > lastConstraint(cell); };
 
         const int startWaypoint = advance(0, request.start);
-        if (vertexConstraints.count(cellTimeKey(0, request.start)) ||
-            missesDeadline(request.start, startWaypoint, 0))
+        if (vertexConstraints.count(cellTimeKey(0, request.start)) || missesDeadline(request.start, startWaypoint, 0))
             return result;
         const int startH = heuristic(request.start, startWaypoint, 0);
         if (startH == GridDistanceCache::kUnreachable)
@@ -233,8 +230,8 @@ namespace ompl_pushr::ecbsta
         int bound = boundOf(fmin);
 
         // Terminal nodes use waypoint index waypointCount + 1 in their key.
-        const auto addNode = [&](int cell, int time, int waypoint, int g, int h, int conflicts, int parent,
-                                 bool terminal)
+        const auto addNode =
+            [&](int cell, int time, int waypoint, int g, int h, int conflicts, int parent, bool terminal)
         {
             const int keyWaypoint = terminal ? waypointCount + 1 : waypoint;
             const auto [found, inserted] =

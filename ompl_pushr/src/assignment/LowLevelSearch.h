@@ -39,7 +39,7 @@ namespace ompl_pushr::ecbsta
         std::size_t cellCount_;
         int horizon_{0};  ///< from this time on every other robot rests
         bool dense_{false};
-        std::vector<std::uint16_t> denseCounts_;              ///< [time * cellCount + cell], time < horizon
+        std::vector<std::uint16_t> denseCounts_;               ///< [time * cellCount + cell], time < horizon
         std::unordered_map<std::uint64_t, int> sparseCounts_;  ///< same, when the dense table would be large
         std::vector<int> restCounts_;                          ///< per cell, time >= horizon
         std::unordered_map<std::uint64_t, int> moves_;         ///< (time, from, to) of other robots' moves

@@ -41,7 +41,8 @@ namespace ompl_pushr
             current.push_back(grid->cellOf(robot.start.x, robot.start.y));
         std::vector<std::vector<GridCell>> blockTasks;
         for (const Block &block : scenario.blocks)
-            blockTasks.push_back({grid->cellOf(block.start.x, block.start.y), grid->cellOf(block.goal.x, block.goal.y)});
+            blockTasks.push_back(
+                {grid->cellOf(block.start.x, block.start.y), grid->cellOf(block.goal.x, block.goal.y)});
 
         std::vector<int> remaining(scenario.blockCount());
         for (std::size_t j = 0; j < remaining.size(); ++j)
@@ -110,7 +111,8 @@ namespace ompl_pushr
             result.rounds.push_back(std::move(round));
         }
         result.status = PlanningStatus::Solved;
-        result.message = std::to_string(result.rounds.size()) + " round(s), cost " + std::to_string(static_cast<long>(result.cost));
+        result.message =
+            std::to_string(result.rounds.size()) + " round(s), cost " + std::to_string(static_cast<long>(result.cost));
         return finish(result);
     }
 }  // namespace ompl_pushr

@@ -7,8 +7,7 @@ namespace ompl_pushr
         declareParam<unsigned int>("constraint_steps", this, &CLCBS::setConstraintSteps, &CLCBS::getConstraintSteps,
                                    "0:1:20");
         declareParam<unsigned int>("batch_size", this, &CLCBS::setBatchSize, &CLCBS::getBatchSize, "0:1:100");
-        declareParam<double>("memory_limit_mb", this, &CLCBS::setMemoryLimit, &CLCBS::getMemoryLimit,
-                             "16.:16.:16384.");
+        declareParam<double>("memory_limit_mb", this, &CLCBS::setMemoryLimit, &CLCBS::getMemoryLimit, "16.:16.:16384.");
     }
 
     MultiRobotSolution CLCBS::plan(const MultiRobotProblem &problem, const CLCBSParameters &parameters,

@@ -10,11 +10,11 @@ namespace ompl_pushr
 {
     MultiRobotGoal::MultiRobotGoal(const ompl::base::SpaceInformationPtr &si, std::vector<Pose2> goals,
                                    double positionTolerance, double yawTolerance)
-      : ompl::base::GoalSampleableRegion(si)
-      , space_(dynamic_cast<const MultiRobotStateSpace *>(si->getStateSpace().get()))
-      , goals_(std::move(goals))
-      , positionTolerance_(positionTolerance)
-      , yawTolerance_(yawTolerance)
+        : ompl::base::GoalSampleableRegion(si),
+          space_(dynamic_cast<const MultiRobotStateSpace *>(si->getStateSpace().get())),
+          goals_(std::move(goals)),
+          positionTolerance_(positionTolerance),
+          yawTolerance_(yawTolerance)
     {
         if (space_ == nullptr)
             throw ompl::Exception("MultiRobotGoal", "the state space must be a MultiRobotStateSpace");

@@ -46,7 +46,7 @@ namespace ompl_pushr
     }  // namespace
 
     MultiRobotMotionValidator::MultiRobotMotionValidator(const ob::SpaceInformationPtr &si, double maxGap)
-      : ob::MotionValidator(si), space_(dynamic_cast<const MultiRobotStateSpace *>(si->getStateSpace().get()))
+        : ob::MotionValidator(si), space_(dynamic_cast<const MultiRobotStateSpace *>(si->getStateSpace().get()))
     {
         if (space_ == nullptr)
             throw ompl::Exception("MultiRobotMotionValidator", "the state space must be a MultiRobotStateSpace");
@@ -69,23 +69,21 @@ namespace ompl_pushr
     bool MultiRobotMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
                                                 std::pair<ob::State *, double> &lastValid) const
     {
-        if (!si_->isValid(s2))
-        {
-            ++invalid_;
-            if (lastValid.first != nullptr)
-                si_->copyState(lastValid.first, s1);
-            lastValid.second = 0.0;
-            return false;
-        }
         const JointCurve curve = jointCurve(*space_, s1, s2);
         const auto samples = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(curve.longest / maxGap_)));
         ob::State *probe = si_->allocState();
         bool valid = true;
         std::size_t k = 1;
-        for (; k < samples; ++k)
+        for (; k <= samples; ++k)
         {
-            stateAt(*space_, curve, s1, static_cast<double>(k) / samples, probe);
-            if (!si_->isValid(probe))
+            // The last sample is s2 itself, not the curve's (numerically near) end.
+            const ob::State *sample = s2;
+            if (k < samples)
+            {
+                stateAt(*space_, curve, s1, static_cast<double>(k) / samples, probe);
+                sample = probe;
+            }
+            if (!si_->isValid(sample))
             {
                 valid = false;
                 break;

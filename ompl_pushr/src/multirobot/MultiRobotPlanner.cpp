@@ -15,7 +15,7 @@ namespace ob = ompl::base;
 namespace ompl_pushr
 {
     MultiRobotPlanner::MultiRobotPlanner(const ob::SpaceInformationPtr &si, const std::string &name)
-      : ob::Planner(si, name)
+        : ob::Planner(si, name)
     {
         const auto *space = dynamic_cast<const MultiRobotStateSpace *>(si->getStateSpace().get());
         if (space == nullptr)
@@ -81,6 +81,7 @@ namespace ompl_pushr
     {
         ob::Planner::clear();
         solution_ = MultiRobotSolution();
+        path_.reset();
     }
 
     ob::PlannerStatus MultiRobotPlanner::solve(const ob::PlannerTerminationCondition &ptc)
@@ -101,6 +102,7 @@ namespace ompl_pushr
         parameters.footprintInflation = std::max(parameters.footprintInflation, checker->getFootprintInflation());
 
         InfeasibilityReason reason = InfeasibilityReason::None;
+        path_.reset();
         OMPL_INFORM("%s: planning for %zu robots", getName().c_str(), problem.robots.size());
         solution_ = plan(problem, parameters, ptc, reason);
 
@@ -120,6 +122,7 @@ namespace ompl_pushr
                     path->append(state);
                 }
                 si_->freeState(state);
+                path_ = path;
                 pdef_->addSolutionPath(path, false, 0.0, getName());
                 OMPL_INFORM("%s: solved in %.3f s (makespan %.2f s, flowtime %.2f s, %zu conflicts)", getName().c_str(),
                             solution_.runtime, solution_.makespan, solution_.flowtime, solution_.conflicts);
@@ -153,19 +156,13 @@ namespace ompl_pushr
         data.properties["makespan REAL"] = std::to_string(solution_.makespan);
         data.properties["flowtime REAL"] = std::to_string(solution_.flowtime);
         data.properties["cost REAL"] = std::to_string(solution_.cost);
-        if (!solution_.solved())
+        if (!path_)
             return;
-        // The joint plan as a chain of vertices, start to goal.
-        const auto &space = *si_->getStateSpace()->as<MultiRobotStateSpace>();
-        ob::State *state = si_->allocState();
-        const std::size_t steps = solution_.trajectories.front().size();
-        std::vector<Pose2> poses(solution_.trajectories.size());
+        // The joint plan as a chain of vertices, start to goal (the states stay owned by path_).
+        const std::size_t steps = path_->getStateCount();
         for (std::size_t k = 0; k < steps; ++k)
         {
-            for (std::size_t i = 0; i < poses.size(); ++i)
-                poses[i] = solution_.trajectories[i][k].pose;
-            space.setPoses(state, poses);
-            const ob::PlannerDataVertex vertex(state, static_cast<int>(k));
+            const ob::PlannerDataVertex vertex(path_->getState(k), static_cast<int>(k));
             if (k == 0)
                 data.addStartVertex(vertex);
             else if (k + 1 == steps)
@@ -175,6 +172,5 @@ namespace ompl_pushr
             if (k > 0)
                 data.addEdge(k - 1, k);
         }
-        si_->freeState(state);
     }
 }  // namespace ompl_pushr

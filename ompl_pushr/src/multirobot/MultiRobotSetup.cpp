@@ -12,7 +12,7 @@ namespace ob = ompl::base;
 namespace ompl_pushr
 {
     MultiRobotSetup::MultiRobotSetup(MultiRobotProblem problem, double footprintInflation, double maxGap)
-      : ompl::geometric::SimpleSetup(std::make_shared<MultiRobotStateSpace>(problem)), problem_(std::move(problem))
+        : ompl::geometric::SimpleSetup(std::make_shared<MultiRobotStateSpace>(problem)), problem_(std::move(problem))
     {
         setStateValidityChecker(
             std::make_shared<MultiRobotValidityChecker>(si_, problem_.environment, footprintInflation));

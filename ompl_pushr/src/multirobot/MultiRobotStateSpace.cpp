@@ -19,7 +19,7 @@ namespace ompl_pushr
 
     MultiRobotStateSpace::MultiRobotStateSpace(std::vector<RobotModel> robots, const ob::RealVectorBounds &axleBounds,
                                                double speed, double stepDuration)
-      : robots_(std::move(robots)), speed_(speed), stepDuration_(stepDuration)
+        : robots_(std::move(robots)), speed_(speed), stepDuration_(stepDuration)
     {
         setName("MultiRobot" + getName());
         if (robots_.empty())
@@ -42,7 +42,7 @@ namespace ompl_pushr
     }
 
     MultiRobotStateSpace::MultiRobotStateSpace(const MultiRobotProblem &problem)
-      : MultiRobotStateSpace(problem.robots, axleBoundsOf(problem.environment), problem.speed, problem.stepDuration)
+        : MultiRobotStateSpace(problem.robots, axleBoundsOf(problem.environment), problem.speed, problem.stepDuration)
     {
     }
 

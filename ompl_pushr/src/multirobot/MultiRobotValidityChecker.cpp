@@ -23,10 +23,10 @@ namespace ompl_pushr
 
     MultiRobotValidityChecker::MultiRobotValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                          Environment environment, double footprintInflation)
-      : ompl::base::StateValidityChecker(si)
-      , space_(multiRobotSpace(si, "MultiRobotValidityChecker"))
-      , environment_(std::move(environment))
-      , footprintInflation_(footprintInflation)
+        : ompl::base::StateValidityChecker(si),
+          space_(multiRobotSpace(si, "MultiRobotValidityChecker")),
+          environment_(std::move(environment)),
+          footprintInflation_(footprintInflation)
     {
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
     }
@@ -59,9 +59,9 @@ namespace ompl_pushr
             least = std::min(least, footprintClearance(space_->getRobot(i).footprint, poseA, environment_));
             const Footprint a = space_->getRobot(i).footprint.inflated(footprintInflation_);
             for (std::size_t j = i + 1; j < n; ++j)
-                least = std::min(least, footprintDistance(a, poseA,
-                                                          space_->getRobot(j).footprint.inflated(footprintInflation_),
-                                                          space_->getPose(state, j)));
+                least = std::min(
+                    least, footprintDistance(a, poseA, space_->getRobot(j).footprint.inflated(footprintInflation_),
+                                             space_->getPose(state, j)));
         }
         return least;
     }

@@ -5,7 +5,7 @@
 namespace ompl_pushr
 {
     PrioritizedPlanner::PrioritizedPlanner(const ompl::base::SpaceInformationPtr &si)
-      : MultiRobotPlanner(si, "Prioritized")
+        : MultiRobotPlanner(si, "Prioritized")
     {
     }
 

@@ -10,7 +10,7 @@
 namespace ompl_pushr
 {
     PrioritizedSearch::PrioritizedSearch(MultiRobotProblem problem, CLCBSParameters parameters)
-      : problem_(std::move(problem)), parameters_(parameters)
+        : problem_(std::move(problem)), parameters_(parameters)
     {
         detail::checkProblem(problem_, "PrioritizedSearch");
         const std::string invalid = parameters_.validate();

@@ -2,6 +2,7 @@
 #define OMPL_PUSHR_ASSIGNMENT_ASSIGNMENT_ENUMERATOR_H
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -57,6 +58,10 @@ namespace ompl_pushr
         /** \brief The next assignment in cost order, nullopt once all are listed. */
         std::optional<Assignment> next();
 
+        /** \brief A check polled between min-cost-flow solves; once it returns true, peekCost()
+            returns nextCostLowerBound() and next() nullopt instead of solving further. */
+        void setStopCondition(std::function<bool()> stop) { stop_ = std::move(stop); }
+
         /** \brief Assignments returned so far. */
         std::size_t listed() const { return listed_; }
 
@@ -91,6 +96,7 @@ namespace ompl_pushr
         std::uint64_t sequence_{0};
         std::size_t listed_{0};
         std::size_t solved_{0};
+        std::function<bool()> stop_;
     };
 }  // namespace ompl_pushr
 

@@ -36,6 +36,11 @@ namespace ompl_pushr
        A block conflict at time t is resolved either by keeping the intruder out of the cell at t, or
        by making the owner collect the block before t.
 
+       Two refinements keep the search small: a child whose replanned path has fewer conflicts and a
+       cost within the bound is taken over by its parent instead of splitting (bypass, Boyarski et al.
+       2015), and the low level counts, for coming to rest in a cell, the conflicts with robots that
+       pass that cell later.
+
        Determinism and ties: assignments of equal cost come in AssignmentEnumerator's order (nearest
        the identity robot k -> task k first); the first conflict is the earliest, vertex before block
        before edge, lower robot indices first; the high-level focal list prefers fewer conflicts, then

@@ -35,8 +35,8 @@ namespace ompl_pushr
         /** \brief Sum over the pairs of shortest grid distance start -> block -> goal (the Manhattan
             cost of pushr-code.md §4 on an obstacle-free grid). */
         double assignmentCost{0.0};
-        double lowerBound{0.0};                   ///< proven lower bound of the round's optimal cost
-        std::vector<GridCell> startCells;         ///< where the robots start this round
+        double lowerBound{0.0};                    ///< proven lower bound of the round's optimal cost
+        std::vector<GridCell> startCells;          ///< where the robots start this round
         std::vector<std::vector<GridCell>> paths;  ///< grid path per robot (the original discards them)
     };
 
@@ -47,8 +47,8 @@ namespace ompl_pushr
         std::string message;
         std::vector<AssignmentRound> rounds;
         std::vector<std::vector<int>> blocksOfRobot;  ///< per robot, the blocks it pushes in order
-        double cost{0.0};     ///< sum of the rounds' costs
-        double runtime{0.0};  ///< s
+        double cost{0.0};                             ///< sum of the rounds' costs
+        double runtime{0.0};                          ///< s
         /** \brief The grid the rounds were planned on. */
         std::shared_ptr<const GridMap> grid;
     };

@@ -39,17 +39,14 @@ namespace ompl_pushr
 
         std::size_t robotCount() const { return starts.size(); }
         std::size_t taskCount() const { return tasks.size(); }
-        bool isEligible(std::size_t robot, std::size_t task) const
-        {
-            return eligible.empty() || eligible[robot][task];
-        }
+        bool isEligible(std::size_t robot, std::size_t task) const { return eligible.empty() || eligible[robot][task]; }
     };
 
     /** \brief What ECBSTA::solve returns. */
     struct TaskAssignmentSolution
     {
         PlanningStatus status{PlanningStatus::Timeout};
-        std::string message;  ///< why it is not solved, or a one-line summary
+        std::string message;           ///< why it is not solved, or a one-line summary
         std::vector<int> taskOfRobot;  ///< task index per robot, -1 = no task
         /** \brief One cell per time step from t = 0 to the robot's rest time (then it stays). */
         std::vector<std::vector<GridCell>> paths;

@@ -20,8 +20,8 @@ namespace ompl_pushr
     {
     public:
         /** \brief Goals of the robots of \e si's MultiRobotStateSpace, in robot order. */
-        MultiRobotGoal(const ompl::base::SpaceInformationPtr &si, std::vector<Pose2> goals,
-                       double positionTolerance, double yawTolerance);
+        MultiRobotGoal(const ompl::base::SpaceInformationPtr &si, std::vector<Pose2> goals, double positionTolerance,
+                       double yawTolerance);
 
         bool isSatisfied(const ompl::base::State *state) const override;
 

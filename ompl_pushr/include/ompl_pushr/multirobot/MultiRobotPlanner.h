@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/ClassForward.h>
 
 #include "ompl_pushr/multirobot/CLCBSSearch.h"
@@ -84,6 +85,8 @@ namespace ompl_pushr
         CLCBSParameters parameters_;
         std::vector<double> maxSteering_;
         MultiRobotSolution solution_;
+        /** The joint path of the last solution (its states back getPlannerData()'s vertices). */
+        std::shared_ptr<ompl::geometric::PathGeometric> path_;
     };
 }  // namespace ompl_pushr
 

@@ -54,7 +54,7 @@ namespace ompl_pushr::detail
         {
         public:
             ConflictScanner(PlanningContext &context, const std::vector<int> &group)
-              : context_(context), group_(group), sweeps_(group.size())
+                : context_(context), group_(group), sweeps_(group.size())
             {
             }
 
@@ -110,8 +110,8 @@ namespace ompl_pushr::detail
                 for (int instant = 0; instant <= steps; ++instant)
                 {
                     for (int m = 0; m < members; ++m)
-                        frames[m] = frameAt(context_.robot(group_[m]).robotSweep(node.paths[m]->poseAt(instant), {}),
-                                            0.0, 0.0);
+                        frames[m] =
+                            frameAt(context_.robot(group_[m]).robotSweep(node.paths[m]->poseAt(instant), {}), 0.0, 0.0);
                     for (int a = 0; a < members; ++a)
                         for (int b = a + 1; b < members; ++b)
                         {

@@ -24,9 +24,9 @@ namespace ompl_pushr::detail
         Status status{Status::Failed};
         std::vector<std::shared_ptr<const AgentPath>> paths;  ///< per group member, when solved
         std::string message;
-        int failedRobot{-1};       ///< robot whose root search failed, -1 if the tree ran dry
-        bool rootFailure{false};   ///< a robot found no path even before any constraint
-        bool exhaustive{true};     ///< no low-level search stopped at its node limit
+        int failedRobot{-1};      ///< robot whose root search failed, -1 if the tree ran dry
+        bool rootFailure{false};  ///< a robot found no path even before any constraint
+        bool exhaustive{true};    ///< no low-level search stopped at its node limit
     };
 
     /** \brief Best-first conflict-based search over one group of robots: CL-CBS's high level.

@@ -47,8 +47,8 @@ namespace ompl_pushr::detail
 
             GroupResult result = searchConstraintTree(context, groups[g], obstacles, moving, ptc);
             const std::string where =
-                groups.size() > 1 ? " (group " + std::to_string(g + 1) + " of " + std::to_string(groups.size()) + ")" :
-                                    std::string();
+                groups.size() > 1 ? " (group " + std::to_string(g + 1) + " of " + std::to_string(groups.size()) + ")"
+                                  : std::string();
             switch (result.status)
             {
                 case GroupResult::Status::Solved:
@@ -77,8 +77,7 @@ namespace ompl_pushr::detail
             reason = InfeasibilityReason::Unreachable;
             if (groups.size() == 1)
                 return finish(PlanningStatus::Infeasible,
-                              result.rootFailure ? result.message + " (alone, before any constraint)" :
-                                                   result.message);
+                              result.rootFailure ? result.message + " (alone, before any constraint)" : result.message);
             return finish(PlanningStatus::Infeasible,
                           result.message + where + " behind the robots planned before it (the order may be at fault)");
         }

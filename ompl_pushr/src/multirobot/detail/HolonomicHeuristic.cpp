@@ -17,14 +17,14 @@ namespace ompl_pushr::detail
 
     HolonomicHeuristic::HolonomicHeuristic(const Environment &environment, double innerRadius, const Pose2 &goal,
                                            double resolution)
-      : resolution_(resolution)
+        : resolution_(resolution)
     {
         const WorkspaceBounds &bounds = environment.bounds;
         // Where the axle may be at all: the bounds themselves (reference point policy), or the bounds
         // grown by the margin minus the inner radius (the inner disc must be inside too).
-        const double grow = environment.boundsPolicy == BoundsPolicy::FootprintInside ?
-                                std::max(0.0, environment.boundsMargin - innerRadius) :
-                                0.0;
+        const double grow = environment.boundsPolicy == BoundsPolicy::FootprintInside
+                                ? std::max(0.0, environment.boundsMargin - innerRadius)
+                                : 0.0;
         const double minX = bounds.minX - grow, maxX = bounds.maxX + grow;
         const double minY = bounds.minY - grow, maxY = bounds.maxY + grow;
         originX_ = minX;
@@ -39,15 +39,18 @@ namespace ompl_pushr::detail
         auto markCells = [&](double centerX, double centerY, double reach, auto &&cellInside)
         {
             const int x0 = std::max(0, static_cast<int>(std::floor((centerX - reach - originX_) / resolution_)));
-            const int x1 = std::min(cellsX_ - 1, static_cast<int>(std::floor((centerX + reach - originX_) / resolution_)));
+            const int x1 =
+                std::min(cellsX_ - 1, static_cast<int>(std::floor((centerX + reach - originX_) / resolution_)));
             const int y0 = std::max(0, static_cast<int>(std::floor((centerY - reach - originY_) / resolution_)));
-            const int y1 = std::min(cellsY_ - 1, static_cast<int>(std::floor((centerY + reach - originY_) / resolution_)));
+            const int y1 =
+                std::min(cellsY_ - 1, static_cast<int>(std::floor((centerY + reach - originY_) / resolution_)));
             for (int cy = y0; cy <= y1; ++cy)
                 for (int cx = x0; cx <= x1; ++cx)
                 {
                     const double cellX0 = originX_ + cx * resolution_, cellX1 = cellX0 + resolution_;
                     const double cellY0 = originY_ + cy * resolution_, cellY1 = cellY0 + resolution_;
-                    const double corners[4][2] = {{cellX0, cellY0}, {cellX1, cellY0}, {cellX0, cellY1}, {cellX1, cellY1}};
+                    const double corners[4][2] = {
+                        {cellX0, cellY0}, {cellX1, cellY0}, {cellX0, cellY1}, {cellX1, cellY1}};
                     bool allInside = true;
                     for (const auto &corner : corners)
                         allInside = allInside && cellInside(corner[0], corner[1]);
@@ -62,15 +65,15 @@ namespace ompl_pushr::detail
         for (const Circle &circle : environment.circleObstacles)
         {
             const double reach = circle.radius + innerRadius;
-            markCells(circle.centerX, circle.centerY, reach, [&](double x, double y)
-                      { return std::hypot(x - circle.centerX, y - circle.centerY) <= reach; });
+            markCells(circle.centerX, circle.centerY, reach,
+                      [&](double x, double y) { return std::hypot(x - circle.centerX, y - circle.centerY) <= reach; });
         }
         // A box blocks a cell whose corners are all within the inner radius of the (convex) box.
         for (const OrientedBox &obstacle : environment.boxObstacles)
         {
             const BoxFrame box = makeBoxFrame(obstacle);
-            markCells(box.centerX, box.centerY, box.boundingRadius + innerRadius, [&](double x, double y)
-                      { return squaredDistanceToBox(box, x, y) <= innerSquared; });
+            markCells(box.centerX, box.centerY, box.boundingRadius + innerRadius,
+                      [&](double x, double y) { return squaredDistanceToBox(box, x, y) <= innerSquared; });
         }
 
         // A detour around a blocked cluster of diameter D is at most (pi/2 - 1) D longer than the

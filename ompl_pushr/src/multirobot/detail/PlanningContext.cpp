@@ -150,7 +150,7 @@ namespace ompl_pushr::detail
 
     PlanningContext::PlanningContext(const MultiRobotProblem &problem, const CLCBSParameters &parameters,
                                      const char *who)
-      : problem_(problem)
+        : problem_(problem)
     {
         checkProblem(problem, who);
         const std::string invalid = parameters.validate();
@@ -199,8 +199,8 @@ namespace ompl_pushr::detail
             const WorkspaceBounds &bounds = problem_.environment.bounds;
             const double resolution =
                 std::max(settings_.xyResolution, std::sqrt(bounds.width() * bounds.height() / 1.0e6));
-            holonomic_[robot] = std::make_unique<HolonomicHeuristic>(
-                problem_.environment, robots_[robot].innerRadius, problem_.goals[robot], resolution);
+            holonomic_[robot] = std::make_unique<HolonomicHeuristic>(problem_.environment, robots_[robot].innerRadius,
+                                                                     problem_.goals[robot], resolution);
         }
         return holonomic_[robot]->informative() ? holonomic_[robot].get() : nullptr;
     }
@@ -349,7 +349,8 @@ namespace ompl_pushr::detail
         return groups;
     }
 
-    std::unique_ptr<StaticObstacleIndex> PlanningContext::obstaclesWithStarts(const std::vector<int> &parkedAtStart) const
+    std::unique_ptr<StaticObstacleIndex> PlanningContext::obstaclesWithStarts(
+        const std::vector<int> &parkedAtStart) const
     {
         Environment environment = problem_.environment;
         // Both footprints are inflated in robot-robot checks; the searching robot's obstacle check
@@ -403,8 +404,8 @@ namespace ompl_pushr::detail
                 point.time = k * dt;
                 point.pose = path->poseAt(k);
                 const CarMotion motion = path->motionAt(k);
-                point.direction = motion.length > 0.0 ? Direction::Forward :
-                                                        (motion.length < 0.0 ? Direction::Reverse : Direction::Stopped);
+                point.direction = motion.length > 0.0 ? Direction::Forward
+                                                      : (motion.length < 0.0 ? Direction::Reverse : Direction::Stopped);
                 point.phase = Phase::Wait;
                 trajectory.push_back(point);
             }

@@ -32,9 +32,9 @@ namespace ompl_pushr::detail
         double yawResolution{0.0};
         int yawBins{1};
         std::vector<Primitive> primitives;
-        double innerRadius{0.0};   ///< smallest axle-to-edge distance of the footprint
-        double robotInflation{0.0};  ///< footprint inflation in robot-robot checks
-        double shotRadius{0.0};    ///< analytic expansion is tried closer than this to the goal
+        double innerRadius{0.0};             ///< smallest axle-to-edge distance of the footprint
+        double robotInflation{0.0};          ///< footprint inflation in robot-robot checks
+        double shotRadius{0.0};              ///< analytic expansion is tried closer than this to the goal
         double steeringHeuristicRange{0.0};  ///< the steering distance is evaluated closer than this
         /** \brief Reeds-Shepp (reverse allowed) or Dubins space of the robot's radius. */
         std::shared_ptr<ompl::base::SE2StateSpace> steering;

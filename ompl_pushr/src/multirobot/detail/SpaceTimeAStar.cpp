@@ -49,10 +49,10 @@ namespace ompl_pushr::detail
                     const double length = path.length_[i] * radius;
                     if (path.type_[i] == ob::ReedsSheppStateSpace::RS_NOP || std::abs(length) < 1e-9)
                         continue;
-                    const double curvature = path.type_[i] == ob::ReedsSheppStateSpace::RS_LEFT ?
-                                                 1.0 / radius :
-                                                 (path.type_[i] == ob::ReedsSheppStateSpace::RS_RIGHT ? -1.0 / radius :
-                                                                                                        0.0);
+                    const double curvature =
+                        path.type_[i] == ob::ReedsSheppStateSpace::RS_LEFT
+                            ? 1.0 / radius
+                            : (path.type_[i] == ob::ReedsSheppStateSpace::RS_RIGHT ? -1.0 / radius : 0.0);
                     segments[count++] = {curvature, length};
                 }
             }
@@ -65,10 +65,10 @@ namespace ompl_pushr::detail
                     const double length = path.length_[i] * radius;
                     if (std::abs(length) < 1e-9)
                         continue;
-                    const double curvature = path.type_[i] == ob::DubinsStateSpace::DUBINS_LEFT ?
-                                                 1.0 / radius :
-                                                 (path.type_[i] == ob::DubinsStateSpace::DUBINS_RIGHT ? -1.0 / radius :
-                                                                                                        0.0);
+                    const double curvature =
+                        path.type_[i] == ob::DubinsStateSpace::DUBINS_LEFT
+                            ? 1.0 / radius
+                            : (path.type_[i] == ob::DubinsStateSpace::DUBINS_RIGHT ? -1.0 / radius : 0.0);
                     segments[count++] = {curvature, length};
                 }
             }
@@ -84,7 +84,7 @@ namespace ompl_pushr::detail
     }  // namespace
 
     SpaceTimeAStar::SpaceTimeAStar(const SearchSettings &settings)
-      : settings_(settings), stateAllocator_(std::make_shared<ob::SE2StateSpace>())
+        : settings_(settings), stateAllocator_(std::make_shared<ob::SE2StateSpace>())
     {
         from_ = stateAllocator_->allocState();
         to_ = stateAllocator_->allocState();
@@ -105,8 +105,8 @@ namespace ompl_pushr::detail
             std::clamp(std::floor((x - settings_.keyOriginX) / settings_.xyResolution), 0.0, maxX));
         const auto cy = static_cast<std::uint64_t>(
             std::clamp(std::floor((y - settings_.keyOriginY) / settings_.xyResolution), 0.0, maxY));
-        const auto cyaw = static_cast<std::uint64_t>(std::clamp(
-            std::floor((yaw + M_PI) / robot.yawResolution), 0.0, static_cast<double>(robot.yawBins - 1)));
+        const auto cyaw = static_cast<std::uint64_t>(
+            std::clamp(std::floor((yaw + M_PI) / robot.yawResolution), 0.0, static_cast<double>(robot.yawBins - 1)));
         const auto layer = static_cast<std::uint64_t>(std::min(time, staticFrom_));
         return ((layer * robot.yawBins + cyaw) * settings_.keyCellsY + cy) * settings_.keyCellsX + cx;
     }
@@ -387,8 +387,8 @@ namespace ompl_pushr::detail
             {
                 // Lazy heuristic: the costly steering term is computed once a node reaches the top;
                 // if it raises f the node queues again (f only grows, so A*'s order is kept).
-                const double full = node.g + weight * std::max((top.f - node.g) / weight,
-                                                               steeringDistance(node.x, node.y, node.yaw));
+                const double full =
+                    node.g + weight * std::max((top.f - node.g) / weight, steeringDistance(node.x, node.y, node.yaw));
                 if (full > top.f)
                 {
                     push(full, node.g, top.node, true);
@@ -455,8 +455,8 @@ namespace ompl_pushr::detail
                 if (!std::isfinite(h))
                     continue;
                 bins_[key].bestCost = g;
-                nodes_.push_back({x, y, yaw, g, top.node, nextTime, static_cast<std::int8_t>(wait ? kWait : p),
-                                  lastTurn, lastGear});
+                nodes_.push_back(
+                    {x, y, yaw, g, top.node, nextTime, static_cast<std::int8_t>(wait ? kWait : p), lastTurn, lastGear});
                 push(g + weight * h, g, static_cast<std::uint32_t>(nodes_.size() - 1), noHeuristic);
             }
             if (nodes_.size() >= parameters.lowLevelNodeLimit)

@@ -17,7 +17,7 @@ namespace ompl_pushr::detail
     }  // namespace
 
     StaticObstacleIndex::StaticObstacleIndex(Environment environment, double queryReach)
-      : environment_(std::move(environment)), queryReach_(queryReach)
+        : environment_(std::move(environment)), queryReach_(queryReach)
     {
         for (const OrientedBox &box : environment_.boxObstacles)
             boxes_.push_back(makeBoxFrame(box));
@@ -26,7 +26,8 @@ namespace ompl_pushr::detail
         // footprint policy allows; poses outside are clamped to the border cells, which is safe
         // because border cells list everything within reach of the border band as well.
         const WorkspaceBounds &bounds = environment_.bounds;
-        const double grow = environment_.boundsPolicy == BoundsPolicy::FootprintInside ? environment_.boundsMargin : 0.0;
+        const double grow =
+            environment_.boundsPolicy == BoundsPolicy::FootprintInside ? environment_.boundsMargin : 0.0;
         originX_ = bounds.minX - grow;
         originY_ = bounds.minY - grow;
         const double width = bounds.width() + 2.0 * grow;
@@ -58,10 +59,7 @@ namespace ompl_pushr::detail
             }
             const double reach = queryReach_ + radius;
             const auto clampIndex = [](double value, std::size_t count)
-            {
-                return static_cast<std::size_t>(
-                    std::clamp(std::floor(value), 0.0, static_cast<double>(count) - 1.0));
-            };
+            { return static_cast<std::size_t>(std::clamp(std::floor(value), 0.0, static_cast<double>(count) - 1.0)); };
             const std::size_t x0 = clampIndex((centerX - reach - originX_) / cellSize_, cellsX_);
             const std::size_t x1 = clampIndex((centerX + reach - originX_) / cellSize_, cellsX_);
             const std::size_t y0 = clampIndex((centerY - reach - originY_) / cellSize_, cellsY_);
@@ -102,8 +100,8 @@ namespace ompl_pushr::detail
         for (std::uint32_t e = cellStart_[cell]; e < cellStart_[cell + 1]; ++e)
         {
             const std::uint32_t id = entries_[e];
-            const bool hit = id < circleCount ? sweptOverlap(swept, environment_.circleObstacles[id], tolerance) :
-                                                sweptOverlap(swept, boxes_[id - circleCount], tolerance);
+            const bool hit = id < circleCount ? sweptOverlap(swept, environment_.circleObstacles[id], tolerance)
+                                              : sweptOverlap(swept, boxes_[id - circleCount], tolerance);
             if (hit)
                 return true;
         }

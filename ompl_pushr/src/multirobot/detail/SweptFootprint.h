@@ -96,7 +96,7 @@ namespace ompl_pushr::detail
 
         PoseFrame() = default;
         explicit PoseFrame(const Pose2 &pose)
-          : x(pose.x), y(pose.y), yaw(pose.yaw), cosYaw(std::cos(pose.yaw)), sinYaw(std::sin(pose.yaw))
+            : x(pose.x), y(pose.y), yaw(pose.yaw), cosYaw(std::cos(pose.yaw)), sinYaw(std::sin(pose.yaw))
         {
         }
     };
@@ -307,8 +307,7 @@ namespace ompl_pushr::detail
             return false;
         return sweepFindsContact(
             a.lipschitz, tolerance,
-            [&](double mid, double half)
-            { return !insideBounds(frameAt(a, mid, half * a.lipschitz), bounds, margin); },
+            [&](double mid, double half) { return !insideBounds(frameAt(a, mid, half * a.lipschitz), bounds, margin); },
             nullptr);
     }
 }  // namespace ompl_pushr::detail
