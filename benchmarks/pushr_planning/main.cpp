@@ -10,13 +10,12 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
 
 #include <ompl/util/Console.h>
 
+#include "PaperBenchmarkSupport.h"
 #include "ompl_pushr/io/ScenarioLoader.h"
 #include "ompl_pushr/pipeline/PushrPlanner.h"
 
@@ -34,26 +33,20 @@ namespace
 
     Options parse(int argc, char **argv)
     {
+        namespace po = boost::program_options;
         Options options;
-        for (int k = 1; k < argc; ++k)
-        {
-            const bool hasValue = k + 1 < argc;
-            if (std::strcmp(argv[k], "--scenarios") == 0 && hasValue)
-                options.scenarioDir = argv[++k];
-            else if (std::strcmp(argv[k], "--repetitions") == 0 && hasValue)
-                options.repetitions = static_cast<unsigned>(std::max(1, std::atoi(argv[++k])));
-            else if (std::strcmp(argv[k], "--ex3-repetitions") == 0 && hasValue)
-                options.ex3Repetitions = static_cast<unsigned>(std::max(1, std::atoi(argv[++k])));
-            else if (std::strcmp(argv[k], "--verbose") == 0)
-                options.verbose = true;
-            else
-            {
-                std::fprintf(stderr,
-                             "usage: pushr_planning [--scenarios DIR] [--repetitions N] [--ex3-repetitions N] "
-                             "[--verbose]\n");
-                std::exit(2);
-            }
-        }
+        po::options_description description(
+            "usage: pushr_planning [--scenarios DIR] [--repetitions N] [--ex3-repetitions N] [--verbose]");
+        description.add_options()("help,h", "show this help")(
+            "scenarios", po::value(&options.scenarioDir)->default_value(options.scenarioDir),
+            "folder with the paper's scenario files")(
+            "repetitions", po::value(&options.repetitions)->default_value(options.repetitions), "plans per scenario")(
+            "ex3-repetitions", po::value(&options.ex3Repetitions)->default_value(options.ex3Repetitions),
+            "plans of ex3 (S4.a), the scenario the paper times")("verbose", po::bool_switch(&options.verbose),
+                                                                 "log the planners' progress");
+        benchmark::parseCommandLine(argc, argv, description, "pushr_planning");
+        options.repetitions = std::max(1u, options.repetitions);
+        options.ex3Repetitions = std::max(1u, options.ex3Repetitions);
         return options;
     }
 
@@ -69,9 +62,6 @@ int main(int argc, char **argv)
 {
     const Options options = parse(argc, argv);
     ompl::msg::setLogLevel(options.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
-    const std::vector<std::pair<std::string, std::string>> scenarios = {
-        {"ex1", "S2.a"}, {"ex4", "S2.b"}, {"ex2", "S3.a"}, {"ex5", "S3.b"},
-        {"ex9", "S3.c"}, {"ex3", "S4.a"}, {"ex6", "S4.b"}, {"ex8", "S4.c"}};
 
     std::printf("PuSHR planning time (assignment + CL-CBS + validation), best and median of the repetitions\n\n");
     std::printf(
@@ -80,7 +70,7 @@ int main(int argc, char **argv)
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     const PushrPlanner planner;
     bool allSolved = true;
-    for (const auto &[file, paperName] : scenarios)
+    for (const auto &[file, paperName] : benchmark::kPaperScenarios)
     {
         const Scenario scenario = loadScenario(options.scenarioDir + "/" + file + ".yaml");
         const unsigned repetitions = file == "ex3" ? options.ex3Repetitions : options.repetitions;

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -18,6 +17,7 @@
 
 #include <ompl/util/Console.h>
 
+#include "PaperBenchmarkSupport.h"
 #include "ompl_pushr/io/ScenarioLoader.h"
 #include "ompl_pushr/pipeline/MonteCarloTrials.h"
 #include "ompl_pushr/pipeline/PushrPlanner.h"
@@ -35,30 +35,22 @@ namespace
 
     Options parse(int argc, char **argv)
     {
+        namespace po = boost::program_options;
         Options options;
-        for (int k = 1; k < argc; ++k)
-        {
-            const bool hasValue = k + 1 < argc;
-            if (std::strcmp(argv[k], "--scenarios") == 0 && hasValue)
-                options.scenarioDir = argv[++k];
-            else if (std::strcmp(argv[k], "--paper") == 0 && hasValue)
-                options.paperTables = argv[++k];
-            else if (std::strcmp(argv[k], "--trials") == 0 && hasValue)
-                options.trials.trials = std::strtoul(argv[++k], nullptr, 10);
-            else if (std::strcmp(argv[k], "--seed") == 0 && hasValue)
-                options.trials.seed = std::strtoull(argv[++k], nullptr, 10);
-            else if (std::strcmp(argv[k], "--jobs") == 0 && hasValue)
-                options.trials.jobs = static_cast<unsigned>(std::strtoul(argv[++k], nullptr, 10));
-            else if (std::strcmp(argv[k], "--perturb") == 0 && hasValue)
-                options.trials.perturbRadius = std::strtod(argv[++k], nullptr);
-            else
-            {
-                std::fprintf(stderr,
-                             "usage: pushr_trials_table [--scenarios DIR] [--paper CSV] [--trials N] "
-                             "[--seed S] [--jobs J] [--perturb R]\n");
-                std::exit(2);
-            }
-        }
+        po::options_description description(
+            "usage: pushr_trials_table [--scenarios DIR] [--paper CSV] [--trials N] [--seed S] [--jobs J] "
+            "[--perturb R]");
+        MonteCarloOptions &trials = options.trials;
+        description.add_options()("help,h", "show this help")(
+            "scenarios", po::value(&options.scenarioDir)->default_value(options.scenarioDir),
+            "folder with the paper's scenario files")(
+            "paper", po::value(&options.paperTables)->default_value(options.paperTables), "the paper's tables as CSV")(
+            "trials", po::value(&trials.trials)->default_value(trials.trials), "simulated trials per scenario")(
+            "seed", po::value(&trials.seed)->default_value(trials.seed), "base seed of the perturbations")(
+            "jobs", po::value(&trials.jobs)->default_value(trials.jobs), "trials run in parallel")(
+            "perturb", po::value(&trials.perturbRadius)->default_value(trials.perturbRadius),
+            "start perturbation radius, metres");
+        benchmark::parseCommandLine(argc, argv, description, "pushr_trials_table");
         if (options.trials.trials == 0 || options.trials.jobs == 0)
         {
             std::fprintf(stderr, "pushr_trials_table: --trials and --jobs must be at least 1\n");
@@ -109,9 +101,6 @@ int main(int argc, char **argv)
     Options options = parse(argc, argv);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const auto paperRow = readPaperRow(options.paperTables);
-    const std::vector<std::pair<std::string, std::string>> scenarios = {
-        {"ex1", "S2.a"}, {"ex4", "S2.b"}, {"ex2", "S3.a"}, {"ex5", "S3.b"},
-        {"ex9", "S3.c"}, {"ex3", "S4.a"}, {"ex6", "S4.b"}, {"ex8", "S4.c"}};
 
     std::printf(
         "PuSHR, %zu simulated trials per scenario, starts perturbed within %.2f m (seed %llu); "
@@ -123,7 +112,7 @@ int main(int argc, char **argv)
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     bool allMet = true;
     const PushrPlanner planner;
-    for (const auto &[file, name] : scenarios)
+    for (const auto &[file, name] : benchmark::kPaperScenarios)
     {
         const Scenario scenario = loadScenario(options.scenarioDir + "/" + file + ".yaml");
         const Plan plan = planner.plan(scenario);

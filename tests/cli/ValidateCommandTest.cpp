@@ -1,96 +1,21 @@
 // `pushr validate` as a user runs it: a subprocess, its exit code, stdout and stderr.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "CliTestSupport.h"
+
+using namespace ompl_pushr::test;
+
 namespace
 {
-    namespace fs = std::filesystem;
-
-    struct RunResult
-    {
-        int exitCode{-1};
-        std::string out;
-        std::string err;
-    };
-
-    std::string quoted(const std::string &argument)
-    {
-        std::string result = "'";
-        for (const char c : argument)
-            result += c == '\'' ? std::string("'\\''") : std::string(1, c);
-        return result + "'";
-    }
-
-    std::string readFile(const fs::path &path)
-    {
-        std::ifstream in(path);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-
-    std::string sharedScenario(const std::string &stem)
-    {
-        return OMPL_PUSHR_SOURCE_DIR "/../shared/scenarios/pushr/" + stem + ".yaml";
-    }
-
-    class ValidateCommand : public ::testing::Test
-    {
-    protected:
-        void SetUp() override
-        {
-            const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-            directory_ =
-                fs::temp_directory_path() / ("ompl_pushr_cli_" + std::to_string(::getpid()) + "_" + info->name());
-            fs::create_directories(directory_);
-        }
-
-        void TearDown() override { fs::remove_all(directory_); }
-
-        RunResult run(const std::vector<std::string> &arguments) const
-        {
-            std::string command = quoted(OMPL_PUSHR_BINARY_DIR "/bin/pushr");
-            for (const auto &argument : arguments)
-                command += " " + quoted(argument);
-            const fs::path out = directory_ / "stdout";
-            const fs::path err = directory_ / "stderr";
-            command += " >" + quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
-            const int status = std::system(command.c_str());
-            RunResult result;
-            result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-            result.out = readFile(out);
-            result.err = readFile(err);
-            return result;
-        }
-
-        std::string write(const std::string &name, const std::string &content) const
-        {
-            const fs::path path = directory_ / name;
-            std::ofstream(path) << content;
-            return path.string();
-        }
-
-        fs::path directory_;
-    };
-
-    std::size_t lineCount(const std::string &text)
-    {
-        return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-    }
+    using ValidateCommand = PushrCommandTest;
 }  // namespace
 
 TEST_F(ValidateCommand, GoodFormatAFilePrintsSummaryAndExitsZero)
 {
-    const RunResult result = run({"validate", sharedScenario("ex3")});
+    const CommandRun result = run({"validate", sharedScenario("ex3")});
     EXPECT_EQ(result.exitCode, 0) << result.err;
     EXPECT_EQ(result.err, "");
     EXPECT_NE(result.out.find("scenario    ex3"), std::string::npos) << result.out;
@@ -107,7 +32,7 @@ TEST_F(ValidateCommand, GoodFormatAFilePrintsSummaryAndExitsZero)
 
 TEST_F(ValidateCommand, FormatBFileShowsNoAssignmentAndTheWarning)
 {
-    const RunResult result = run({"validate", sharedScenario("ex9")});
+    const CommandRun result = run({"validate", sharedScenario("ex9")});
     EXPECT_EQ(result.exitCode, 0) << result.err;
     EXPECT_NE(result.out.find("none (ECBS-TA will assign)"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("warnings    1\n  car4: ignored: num_agent is 3"), std::string::npos) << result.out;
@@ -116,7 +41,7 @@ TEST_F(ValidateCommand, FormatBFileShowsNoAssignmentAndTheWarning)
 
 TEST_F(ValidateCommand, JsonIsOneParsableObject)
 {
-    const RunResult result = run({"validate", sharedScenario("ex6"), "--json"});
+    const CommandRun result = run({"validate", sharedScenario("ex6"), "--json"});
     EXPECT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);  // throws (fails) on anything else
     EXPECT_EQ(json["command"], "validate");
@@ -135,7 +60,7 @@ TEST_F(ValidateCommand, BadFileNamesFileKeyAndValueAndExitsOne)
     std::string text = std::string(readFile(sharedScenario("ex1")));
     text.replace(text.find("[3, 4, 1.5708]"), 14, "[3, 4, nan]");
     const std::string path = write("nan.yaml", text);
-    const RunResult result = run({"validate", path});
+    const CommandRun result = run({"validate", path});
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_EQ(result.out, "");
     EXPECT_EQ(result.err,
@@ -146,7 +71,7 @@ TEST_F(ValidateCommand, SyntaxErrorIsAtMostThreeLines)
 {
     std::string text = readFile(sharedScenario("ex6"));
     text.erase(text.rfind(']'));  // unclosed task4
-    const RunResult result = run({"validate", write("unclosed.yaml", text)});
+    const CommandRun result = run({"validate", write("unclosed.yaml", text)});
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_GE(lineCount(result.err), 1u);
     EXPECT_LE(lineCount(result.err), 3u);
@@ -157,7 +82,7 @@ TEST_F(ValidateCommand, SyntaxErrorIsAtMostThreeLines)
 TEST_F(ValidateCommand, BadFileWithJsonPrintsTheErrorObject)
 {
     const std::string path = write("zero.yaml", "num_agent: 0\nscale: 2\nminx: 0\nminy: 0\nmaxx: 4\nmaxy: 6\n");
-    const RunResult result = run({"validate", "--json", path});
+    const CommandRun result = run({"validate", "--json", path});
     EXPECT_EQ(result.exitCode, 1);
     const nlohmann::json json = nlohmann::json::parse(result.out);
     EXPECT_EQ(json["valid"], false);
@@ -169,7 +94,7 @@ TEST_F(ValidateCommand, BadFileWithJsonPrintsTheErrorObject)
 
 TEST_F(ValidateCommand, MissingFileExitsOne)
 {
-    const RunResult result = run({"validate", (directory_ / "absent.yaml").string()});
+    const CommandRun result = run({"validate", (directory_ / "absent.yaml").string()});
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_NE(result.err.find("absent.yaml: no such file"), std::string::npos) << result.err;
 }
@@ -177,14 +102,14 @@ TEST_F(ValidateCommand, MissingFileExitsOne)
 TEST_F(ValidateCommand, UsageErrorsExitTwo)
 {
     EXPECT_EQ(run({"validate"}).exitCode, 2);
-    const RunResult unknown = run({"validate", sharedScenario("ex1"), "--frobnicate"});
+    const CommandRun unknown = run({"validate", sharedScenario("ex1"), "--frobnicate"});
     EXPECT_EQ(unknown.exitCode, 2);
     EXPECT_NE(unknown.err.find("frobnicate"), std::string::npos) << unknown.err;
 }
 
 TEST_F(ValidateCommand, HelpExitsZero)
 {
-    const RunResult result = run({"validate", "--help"});
+    const CommandRun result = run({"validate", "--help"});
     EXPECT_EQ(result.exitCode, 0);
     EXPECT_NE(result.out.find("usage: pushr validate SCENARIO.yaml [--json]"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("--json"), std::string::npos);

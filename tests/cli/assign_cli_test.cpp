@@ -1,92 +1,31 @@
 // `pushr assign` as a user runs it: a subprocess on PuSHR scenarios and ECBS-TA instances, its exit
 // code, its JSON and the original-schema file it writes.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "CliTestSupport.h"
+
+using namespace ompl_pushr::test;
+
 namespace
 {
-    namespace fs = std::filesystem;
-
-    const std::string kScenarios = OMPL_PUSHR_SOURCE_DIR "/../shared/scenarios/pushr/";
     const std::string kInstances = OMPL_PUSHR_SOURCE_DIR "/../shared/benchmarks/ecbs_ta/";
 
-    struct CommandRun
-    {
-        int exitCode{-1};
-        std::string out;
-        std::string err;
-
-        nlohmann::json json() const { return nlohmann::json::parse(out); }
-    };
-
-    std::string shellQuoted(const std::string &argument)
-    {
-        std::string result = "'";
-        for (const char c : argument)
-            result += c == '\'' ? std::string("'\\''") : std::string(1, c);
-        return result + "'";
-    }
-
-    std::string slurp(const fs::path &path)
-    {
-        std::ifstream in(path);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-
-    class AssignCommand : public ::testing::Test
+    class AssignCommand : public PushrCommandTest
     {
     protected:
-        void SetUp() override
-        {
-            directory_ = fs::temp_directory_path() / ("ompl_pushr_assign_cli_" + std::to_string(::getpid()) + "_" +
-                                                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
-            fs::create_directories(directory_);
-        }
-        void TearDown() override { fs::remove_all(directory_); }
-
-        CommandRun run(const std::vector<std::string> &arguments) const
-        {
-            std::string command = shellQuoted(OMPL_PUSHR_BINARY_DIR "/bin/pushr") + " assign";
-            for (const auto &argument : arguments)
-                command += " " + shellQuoted(argument);
-            const fs::path out = directory_ / "stdout";
-            const fs::path err = directory_ / "stderr";
-            command += " >" + shellQuoted(out.string()) + " 2>" + shellQuoted(err.string()) + " </dev/null";
-            const int status = std::system(command.c_str());
-            CommandRun result;
-            result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-            result.out = slurp(out);
-            result.err = slurp(err);
-            return result;
-        }
-
-        std::string write(const std::string &name, const std::string &content) const
-        {
-            const fs::path path = directory_ / name;
-            std::ofstream(path) << content;
-            return path.string();
-        }
-
-        fs::path directory_;
+        AssignCommand() : PushrCommandTest("assign") {}
     };
 }  // namespace
 
 TEST_F(AssignCommand, PrintsTheOptimalAssignmentOfAScenarioAsJson)
 {
-    const CommandRun result = run({kScenarios + "ex6.yaml", "--json"});
+    const CommandRun result = run({sharedScenario("ex6"), "--json"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = result.json();
     EXPECT_EQ(json["status"], "solved");
@@ -108,7 +47,7 @@ TEST_F(AssignCommand, PrintsTheOptimalAssignmentOfAScenarioAsJson)
 
 TEST_F(AssignCommand, AssignsInRoundsWhenBlocksOutnumberRobots)
 {
-    const CommandRun result = run({kScenarios + "ex9.yaml", "--json", "--w", "1.0"});
+    const CommandRun result = run({sharedScenario("ex9"), "--json", "--w", "1.0"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = result.json();
     EXPECT_EQ(json["rounds"].size(), 2u);
@@ -120,7 +59,7 @@ TEST_F(AssignCommand, AssignsInRoundsWhenBlocksOutnumberRobots)
 
 TEST_F(AssignCommand, PrintsATextReportWithPathsAndRanking)
 {
-    const CommandRun result = run({kScenarios + "ex8.yaml", "--rank"});
+    const CommandRun result = run({sharedScenario("ex8"), "--rank"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_NE(result.out.find("car1 -> idle"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("car3 -> task1"), std::string::npos) << result.out;
@@ -157,10 +96,10 @@ TEST_F(AssignCommand, BadInputIsOneLineAndExitCodeOne)
     const CommandRun result = run({bad, "--json"});
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_NE(result.err.find("agents[0].start"), std::string::npos) << result.err;
-    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
     EXPECT_EQ(run({(directory_ / "missing.yaml").string()}).exitCode, 1);
-    EXPECT_EQ(run({kScenarios + "ex1.yaml", "--w", "0.5"}).exitCode, 2);
-    EXPECT_EQ(run({kScenarios + "ex1.yaml", "--output", "x.yaml"}).exitCode, 2);
+    EXPECT_EQ(run({sharedScenario("ex1"), "--w", "0.5"}).exitCode, 2);
+    EXPECT_EQ(run({sharedScenario("ex1"), "--output", "x.yaml"}).exitCode, 2);
 }
 
 TEST_F(AssignCommand, UnsolvableInstanceExitsThreeWithItsStatus)

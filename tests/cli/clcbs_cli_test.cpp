@@ -1,89 +1,28 @@
 // `pushr clcbs` as a user runs it: a subprocess on CL-CBS benchmark instances, its exit code, its
 // JSON and the solution file it writes (or does not write).
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "CliTestSupport.h"
+
+using namespace ompl_pushr::test;
+
 namespace
 {
-    namespace fs = std::filesystem;
-
     const std::string kBenchmarkDir = OMPL_PUSHR_SOURCE_DIR "/../shared/benchmarks/clcbs";
     const std::string kEmpty5 = kBenchmarkDir + "/map50by50/agents5/empty/map_50by50_obst0_agents5_ex0.yaml";
     const std::string kObstacle5 = kBenchmarkDir + "/map50by50/agents5/obstacle/map_50by50_obst25_agents5_ex1.yaml";
     const std::string kLargest = kBenchmarkDir + "/map300by300/agents100/empty/map_300by300_obst0_agents100_ex0.yaml";
 
-    struct CommandRun
-    {
-        int exitCode{-1};
-        std::string out;
-        std::string err;
-
-        nlohmann::json json() const { return nlohmann::json::parse(out); }
-    };
-
-    std::string shellQuoted(const std::string &argument)
-    {
-        std::string result = "'";
-        for (const char c : argument)
-            result += c == '\'' ? std::string("'\\''") : std::string(1, c);
-        return result + "'";
-    }
-
-    std::string slurp(const fs::path &path)
-    {
-        std::ifstream in(path);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-
-    class ClcbsCommand : public ::testing::Test
+    class ClcbsCommand : public PushrCommandTest
     {
     protected:
-        void SetUp() override
-        {
-            directory_ = fs::temp_directory_path() / ("ompl_pushr_clcbs_cli_" + std::to_string(::getpid()) + "_" +
-                                                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
-            fs::create_directories(directory_);
-        }
-        void TearDown() override { fs::remove_all(directory_); }
-
-        CommandRun run(const std::vector<std::string> &arguments) const
-        {
-            std::string command = shellQuoted(OMPL_PUSHR_BINARY_DIR "/bin/pushr") + " clcbs";
-            for (const auto &argument : arguments)
-                command += " " + shellQuoted(argument);
-            const fs::path out = directory_ / "stdout";
-            const fs::path err = directory_ / "stderr";
-            command += " >" + shellQuoted(out.string()) + " 2>" + shellQuoted(err.string()) + " </dev/null";
-            const int status = std::system(command.c_str());
-            CommandRun result;
-            result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-            result.out = slurp(out);
-            result.err = slurp(err);
-            return result;
-        }
-
-        std::string file(const std::string &name) const { return (directory_ / name).string(); }
-
-        std::string write(const std::string &name, const std::string &content) const
-        {
-            std::ofstream(file(name)) << content;
-            return file(name);
-        }
-
-        fs::path directory_;
+        ClcbsCommand() : PushrCommandTest("clcbs") {}
     };
 
     /** The schedule must start at the instance's starts and end at its goals, in the file's yaw. */
@@ -191,7 +130,7 @@ TEST_F(ClcbsCommand, BadInputAndUsageGiveOneLineAndTheirExitCodes)
     const CommandRun input = run({broken, "-o", file("solution.yaml")});
     EXPECT_EQ(input.exitCode, 1);
     EXPECT_NE(input.err.find("agents[0].start[2]"), std::string::npos) << input.err;
-    EXPECT_EQ(std::count(input.err.begin(), input.err.end(), '\n'), 1) << input.err;
+    EXPECT_EQ(lineCount(input.err), 1u) << input.err;
     EXPECT_FALSE(fs::exists(file("solution.yaml")));
 
     const CommandRun inputJson = run({broken, "--json"});

@@ -1,98 +1,26 @@
 // `pushr plan`, `pushr simulate` and `pushr` (no arguments) as a user runs them: a subprocess, its exit
 // code, stdout, stderr and the files it leaves behind.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "CliTestSupport.h"
+
+using namespace ompl_pushr::test;
+
 namespace
 {
-    namespace fs = std::filesystem;
-
-    struct RunResult
-    {
-        int exitCode{-1};
-        std::string out;
-        std::string err;
-    };
-
-    std::string quoted(const std::string &argument)
-    {
-        std::string result = "'";
-        for (const char c : argument)
-            result += c == '\'' ? std::string("'\\''") : std::string(1, c);
-        return result + "'";
-    }
-
-    std::string readFile(const fs::path &path)
-    {
-        std::ifstream in(path);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-
-    std::string sharedScenario(const std::string &stem)
-    {
-        return OMPL_PUSHR_SOURCE_DIR "/../shared/scenarios/pushr/" + stem + ".yaml";
-    }
-
-    class PipelineCommands : public ::testing::Test
-    {
-    protected:
-        void SetUp() override
-        {
-            const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-            directory_ = fs::temp_directory_path() /
-                         ("ompl_pushr_pipeline_cli_" + std::to_string(::getpid()) + "_" + info->name());
-            fs::create_directories(directory_);
-        }
-
-        void TearDown() override { fs::remove_all(directory_); }
-
-        RunResult run(const std::vector<std::string> &arguments) const
-        {
-            std::string command = quoted(OMPL_PUSHR_BINARY_DIR "/bin/pushr");
-            for (const auto &argument : arguments)
-                command += " " + quoted(argument);
-            const fs::path out = directory_ / "stdout";
-            const fs::path err = directory_ / "stderr";
-            command += " >" + quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
-            const int status = std::system(command.c_str());
-            RunResult result;
-            result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-            result.out = readFile(out);
-            result.err = readFile(err);
-            fs::remove(out);
-            fs::remove(err);
-            return result;
-        }
-
-        /** Files the command left in the test directory. */
-        std::vector<std::string> leftovers() const
-        {
-            std::vector<std::string> names;
-            for (const auto &entry : fs::directory_iterator(directory_))
-                names.push_back(entry.path().filename().string());
-            return names;
-        }
-
-        fs::path directory_;
-    };
+    using PipelineCommands = PushrCommandTest;
 }  // namespace
 
 TEST_F(PipelineCommands, PlanWritesAValidPlanFileAndSvg)
 {
     const fs::path plan = directory_ / "plan.json";
     const fs::path svg = directory_ / "plan.svg";
-    const RunResult result = run({"plan", sharedScenario("ex1"), "-o", plan.string(), "--svg", svg.string()});
+    const CommandRun result = run({"plan", sharedScenario("ex1"), "-o", plan.string(), "--svg", svg.string()});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_NE(result.out.find("makespan"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("car1"), std::string::npos) << result.out;
@@ -117,7 +45,7 @@ TEST_F(PipelineCommands, PlanWritesAValidPlanFileAndSvg)
 TEST_F(PipelineCommands, PlanJsonHasTheDocumentedKeys)
 {
     const fs::path plan = directory_ / "plan.json";
-    const RunResult result = run({"plan", sharedScenario("ex8"), "-o", plan.string(), "--json"});
+    const CommandRun result = run({"plan", sharedScenario("ex8"), "-o", plan.string(), "--json"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);  // one object, nothing else
     for (const char *key : {"status", "planning_time_s", "makespan_s", "assignment"})
@@ -135,7 +63,7 @@ TEST_F(PipelineCommands, PlanJsonHasTheDocumentedKeys)
 TEST_F(PipelineCommands, GivenAssignmentFollowsTheFile)
 {
     const fs::path plan = directory_ / "plan.json";
-    const RunResult result =
+    const CommandRun result =
         run({"plan", sharedScenario("ex3"), "-o", plan.string(), "--assignment", "given", "--json"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);
@@ -149,21 +77,21 @@ TEST_F(PipelineCommands, BadScenarioExitsOneAndLeavesNoFile)
     std::ofstream(bad) << "num_agent: 2\nscale: [oops\n";
     const fs::path plan = directory_ / "plan.json";
     const fs::path svg = directory_ / "plan.svg";
-    const RunResult result = run({"plan", bad.string(), "-o", plan.string(), "--svg", svg.string()});
+    const CommandRun result = run({"plan", bad.string(), "-o", plan.string(), "--svg", svg.string()});
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_EQ(result.out, "");
-    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
     EXPECT_NE(result.err.find("bad.yaml"), std::string::npos) << result.err;
     EXPECT_EQ(leftovers(), std::vector<std::string>{"bad.yaml"});
 
-    const RunResult missing = run({"plan", (directory_ / "missing.yaml").string(), "-o", plan.string()});
+    const CommandRun missing = run({"plan", (directory_ / "missing.yaml").string(), "-o", plan.string()});
     EXPECT_EQ(missing.exitCode, 1);
     EXPECT_FALSE(fs::exists(plan));
 }
 
 TEST_F(PipelineCommands, UnwritableOutputIsAnInputError)
 {
-    const RunResult result =
+    const CommandRun result =
         run({"plan", sharedScenario("ex1"), "-o", (directory_ / "no/such/dir/plan.json").string()});
     EXPECT_EQ(result.exitCode, 1) << result.err;
     EXPECT_NE(result.err.find("cannot be written"), std::string::npos) << result.err;
@@ -189,7 +117,7 @@ TEST_F(PipelineCommands, PlanningFailureExitsThreeAndLeavesNoFile)
     const fs::path plan = directory_ / "plan.json";
     for (const char *assignment : {"ta", "given"})
     {
-        const RunResult result =
+        const CommandRun result =
             run({"plan", walled.string(), "-o", plan.string(), "--time-limit", "20", "--assignment", assignment});
         EXPECT_EQ(result.exitCode, 3) << result.err;
         EXPECT_NE(result.err.find("infeasible"), std::string::npos) << result.err;
@@ -201,7 +129,7 @@ TEST_F(PipelineCommands, PlanningFailureExitsThreeAndLeavesNoFile)
 TEST_F(PipelineCommands, TimeoutExitsThreeWithJsonStatus)
 {
     const fs::path plan = directory_ / "plan.json";
-    const RunResult result =
+    const CommandRun result =
         run({"plan", sharedScenario("ex3"), "-o", plan.string(), "--time-limit", "1e-9", "--json"});
     EXPECT_EQ(result.exitCode, 3) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);
@@ -212,8 +140,8 @@ TEST_F(PipelineCommands, TimeoutExitsThreeWithJsonStatus)
 TEST_F(PipelineCommands, SimulateReportsThePapersMetrics)
 {
     const fs::path svg = directory_ / "run.svg";
-    const RunResult result = run({"simulate", sharedScenario("ex4"), "--trials", "3", "--jobs", "2", "--seed", "5",
-                                  "--svg", svg.string(), "--json"});
+    const CommandRun result = run({"simulate", sharedScenario("ex4"), "--trials", "3", "--jobs", "2", "--seed", "5",
+                                   "--svg", svg.string(), "--json"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);
     for (const char *key :
@@ -228,7 +156,7 @@ TEST_F(PipelineCommands, SimulateReportsThePapersMetrics)
 
 TEST_F(PipelineCommands, PushrWithoutArgumentsRunsTheDefaultScenarioAndSucceeds)
 {
-    const RunResult result = run({});
+    const CommandRun result = run({});
     EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
     EXPECT_NE(result.out.find("SUCCESS"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("S4.a"), std::string::npos) << result.out;

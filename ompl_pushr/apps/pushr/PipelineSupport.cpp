@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "CliSupport.h"
+#include "Commands.h"
 #include "ompl_pushr/io/InputError.h"
 
 namespace po = boost::program_options;
@@ -22,30 +24,66 @@ namespace ompl_pushr::cli
         {
             return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
         }
+
+        /** Adds --time-limit and --assignment. */
+        void addPlannerOptions(po::options_description &options)
+        {
+            options.add_options()("time-limit",
+                                  po::value<double>()->default_value(PushrPlannerParameters{}.totalTimeLimit),
+                                  "wall-clock limit of the planning, seconds")(
+                "assignment", po::value<std::string>()->default_value("ta"),
+                "ta: ECBS-TA assigns the blocks (PuSHR); given: the file's own assignment (format A), or block j "
+                "to robot j mod n (format B)");
+        }
+
+        /** The paper's parameters with the planner options of the command line applied; throws
+            boost::program_options::error on a bad value. */
+        PushrPlannerParameters plannerParameters(const po::variables_map &values)
+        {
+            PushrPlannerParameters parameters;
+            const double timeLimit = values["time-limit"].as<double>();
+            if (!(timeLimit > 0.0) || !std::isfinite(timeLimit))
+                throw po::invalid_option_value("--time-limit " + std::to_string(timeLimit) + " (must be positive)");
+            parameters.totalTimeLimit = timeLimit;
+            parameters.segmentTimeLimit = std::min(parameters.segmentTimeLimit, timeLimit);
+            const std::string assignment = values["assignment"].as<std::string>();
+            if (assignment != "ta" && assignment != "given")
+                throw po::invalid_option_value("--assignment " + assignment + " (must be ta or given)");
+            parameters.useGivenAssignment = assignment == "given";
+            return parameters;
+        }
     }  // namespace
 
-    void addPlannerOptions(po::options_description &options)
+    int runPipelineCommand(const std::string &commandName, const std::vector<std::string> &arguments,
+                           po::options_description &visible, ScenarioArgument scenarioArgument,
+                           const std::function<int(const PipelineInvocation &)> &body)
     {
-        options.add_options()("time-limit", po::value<double>()->default_value(PushrPlannerParameters{}.totalTimeLimit),
-                              "wall-clock limit of the planning, seconds")(
-            "assignment", po::value<std::string>()->default_value("ta"),
-            "ta: ECBS-TA assigns the blocks (PuSHR); given: the file's own assignment (format A), or block j "
-            "to robot j mod n (format B)");
+        addPlannerOptions(visible);
+        po::typed_value<std::string> *scenario = po::value<std::string>();
+        if (scenarioArgument == ScenarioArgument::Required)
+            scenario->required();
+        po::options_description all;
+        all.add(visible).add_options()("scenario", scenario, "scenario file");
+
+        return runGuarded(commandName, visible,
+                          [&]
+                          {
+                              PipelineInvocation invocation;
+                              invocation.values = parseArguments(arguments, all, {"scenario"});
+                              if (invocation.values.count("help") != 0)
+                              {
+                                  std::cout << visible << "\n";
+                                  return static_cast<int>(kExitOk);
+                              }
+                              invocation.json = invocation.values.count("json") != 0;
+                              invocation.parameters = plannerParameters(invocation.values);
+                              return body(invocation);
+                          });
     }
 
-    PushrPlannerParameters plannerParameters(const po::variables_map &values)
+    std::optional<std::string> optionalString(const po::variables_map &values, const std::string &name)
     {
-        PushrPlannerParameters parameters;
-        const double timeLimit = values["time-limit"].as<double>();
-        if (!(timeLimit > 0.0) || !std::isfinite(timeLimit))
-            throw po::invalid_option_value("--time-limit " + std::to_string(timeLimit) + " (must be positive)");
-        parameters.totalTimeLimit = timeLimit;
-        parameters.segmentTimeLimit = std::min(parameters.segmentTimeLimit, timeLimit);
-        const std::string assignment = values["assignment"].as<std::string>();
-        if (assignment != "ta" && assignment != "given")
-            throw po::invalid_option_value("--assignment " + assignment + " (must be ta or given)");
-        parameters.useGivenAssignment = assignment == "given";
-        return parameters;
+        return values.count(name) != 0 ? std::optional<std::string>(values[name].as<std::string>()) : std::nullopt;
     }
 
     std::string paperScenarioName(const std::string &scenarioName)
@@ -112,6 +150,24 @@ namespace ompl_pushr::cli
             return "the plan fails validation: " +
                    (plan.violations.empty() ? std::string("(no details)") : plan.violations.front());
         return "";
+    }
+
+    nlohmann::json planSummaryJson(const Scenario &scenario, const Plan &plan)
+    {
+        return {{"status", planStatusName(plan)},
+                {"valid", plan.valid},
+                {"planning_time_s", plan.planningTime},
+                {"makespan_s", plan.makespan},
+                {"assignment", assignmentJson(scenario, plan)}};
+    }
+
+    int reportPlanFailure(const std::string &prefix, const Scenario &scenario, const std::string &failure,
+                          bool printJson, const nlohmann::json &json)
+    {
+        if (printJson)
+            std::cout << json.dump(2) << "\n";
+        std::cerr << prefix << ": " << scenario.name << ": " << failure << "\n";
+        return static_cast<int>(kExitNotSolved);
     }
 
     nlohmann::json trialSummaryJson(const MonteCarloSummary &summary)

@@ -1,8 +1,11 @@
 #ifndef OMPL_PUSHR_APPS_PUSHR_PIPELINE_SUPPORT_H
 #define OMPL_PUSHR_APPS_PUSHR_PIPELINE_SUPPORT_H
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
@@ -14,16 +17,37 @@
 #include "ompl_pushr/plan/Plan.h"
 #include "ompl_pushr/scenario/Scenario.h"
 
-// What `pushr plan`, `pushr simulate` and `pushr run` share: planner options, and how a plan and
-// a set of trials are described to the user.
+// What `pushr plan`, `pushr simulate` and `pushr run` share: their command line, planner options,
+// and how a plan and a set of trials are described to the user.
 namespace ompl_pushr::cli
 {
-    /** \brief Adds --time-limit and --assignment. */
-    void addPlannerOptions(boost::program_options::options_description &options);
+    /** \brief Whether a pipeline command needs its positional scenario file or has a default. */
+    enum class ScenarioArgument
+    {
+        Required,
+        Optional
+    };
 
-    /** \brief The paper's parameters with the planner options of the command line applied; throws
-        boost::program_options::error on a bad value. */
-    PushrPlannerParameters plannerParameters(const boost::program_options::variables_map &values);
+    /** \brief What a pipeline command's body gets: its parsed arguments, whether --json was given, and
+        the planner parameters the options select. */
+    struct PipelineInvocation
+    {
+        boost::program_options::variables_map values;
+        bool json{false};
+        PushrPlannerParameters parameters;
+    };
+
+    /** \brief Runs a pipeline command under runGuarded. \e visible holds the command's own options
+        (including --help and --json); the planner options (--time-limit, --assignment) are appended
+        to it, and a positional "scenario" argument is accepted. Answers --help with \e visible;
+        otherwise calls \e body. A bad planner option value is a usage error (exit 2). */
+    int runPipelineCommand(const std::string &commandName, const std::vector<std::string> &arguments,
+                           boost::program_options::options_description &visible, ScenarioArgument scenarioArgument,
+                           const std::function<int(const PipelineInvocation &)> &body);
+
+    /** \brief The value of a string option, or std::nullopt when it was not given. */
+    std::optional<std::string> optionalString(const boost::program_options::variables_map &values,
+                                              const std::string &name);
 
     /** \brief The paper's name of a shared scenario ("S4.a" for ex3), or "" for others. */
     std::string paperScenarioName(const std::string &scenarioName);
@@ -43,6 +67,14 @@ namespace ompl_pushr::cli
 
     /** \brief Why a plan is unusable (not solved, or rejected by the validator), or "" if it is fine. */
     std::string planFailure(const Plan &plan);
+
+    /** \brief The plan part of the JSON output: status, valid, planning_time_s, makespan_s, assignment. */
+    nlohmann::json planSummaryJson(const Scenario &scenario, const Plan &plan);
+
+    /** \brief Reports an unusable plan: \e json on stdout if \e printJson, and "prefix: scenario: failure"
+        on stderr. Returns the exit code, kExitNotSolved. */
+    int reportPlanFailure(const std::string &prefix, const Scenario &scenario, const std::string &failure,
+                          bool printJson, const nlohmann::json &json);
 
     /** \brief The study part of the JSON output: trials, success_rate, makespan_mean_s, makespan_std_s,
         min_distance_mean_m, min_distance_std_m (null when undefined), collisions, timeouts. */

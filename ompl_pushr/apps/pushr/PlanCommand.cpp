@@ -4,7 +4,6 @@
 #include <memory>
 #include <optional>
 
-#include "CliSupport.h"
 #include "Commands.h"
 #include "PipelineSupport.h"
 #include "ompl_pushr/io/AtomicFileWriter.h"
@@ -26,48 +25,27 @@ namespace ompl_pushr::cli
                                                           "the plan file to write (JSON)")(
             "svg", po::value<std::string>(), "also draw the plan as SVG")(
             "json", "print one JSON object instead of the summary");
-        addPlannerOptions(visible);
-        po::options_description all;
-        all.add(visible).add_options()("scenario", po::value<std::string>()->required(), "scenario file");
-
-        return runGuarded(
-            "plan", visible,
-            [&]
+        return runPipelineCommand(
+            "plan", arguments, visible, ScenarioArgument::Required,
+            [&](const PipelineInvocation &invocation)
             {
-                const po::variables_map values = parseArguments(arguments, all, {"scenario"});
-                if (values.count("help") != 0)
-                {
-                    std::cout << visible << "\n";
-                    return static_cast<int>(kExitOk);
-                }
-                const bool json = values.count("json") != 0;
-                const PushrPlannerParameters parameters = plannerParameters(values);
+                const po::variables_map &values = invocation.values;
+                const bool json = invocation.json;
                 const Scenario scenario = loadScenario(values["scenario"].as<std::string>());
                 const std::string outputPath = values["output"].as<std::string>();
-                const std::optional<std::string> svgPath =
-                    values.count("svg") != 0 ? std::optional<std::string>(values["svg"].as<std::string>())
-                                             : std::nullopt;
+                const std::optional<std::string> svgPath = optionalString(values, "svg");
                 // Opening the writers first reports an unwritable path before minutes of planning.
                 std::unique_ptr<AtomicFileWriter> planWriter = openOutput(outputPath, "--output");
                 std::unique_ptr<AtomicFileWriter> svgWriter = svgPath ? openOutput(*svgPath, "--svg") : nullptr;
 
-                const Plan plan = PushrPlanner(parameters).plan(scenario);
+                const Plan plan = PushrPlanner(invocation.parameters).plan(scenario);
                 const std::string failure = planFailure(plan);
-                nlohmann::json summary = {{"command", "plan"},
-                                          {"scenario", scenario.name},
-                                          {"status", planStatusName(plan)},
-                                          {"message", failure.empty() ? plan.message : failure},
-                                          {"planning_time_s", plan.planningTime},
-                                          {"makespan_s", plan.makespan},
-                                          {"valid", plan.valid},
-                                          {"assignment", assignmentJson(scenario, plan)}};
-                if (!failure.empty())
-                {
-                    if (json)
-                        std::cout << summary.dump(2) << "\n";
-                    std::cerr << "pushr plan: " << scenario.name << ": " << failure << "\n";
-                    return static_cast<int>(kExitNotSolved);  // the writers remove their temporaries
-                }
+                nlohmann::json summary = planSummaryJson(scenario, plan);
+                summary["command"] = "plan";
+                summary["scenario"] = scenario.name;
+                summary["message"] = failure.empty() ? plan.message : failure;
+                if (!failure.empty())  // the writers remove their temporaries
+                    return reportPlanFailure("pushr plan", scenario, failure, json, summary);
 
                 planWriter->stream() << toJson(plan).dump(1) << "\n";
                 if (svgWriter)

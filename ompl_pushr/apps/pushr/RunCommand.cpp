@@ -21,28 +21,17 @@ namespace ompl_pushr::cli
             "validator re-checks it, and one MPC per robot executes it in the pushing simulator (no start\n"
             "perturbation). Without a scenario: the bundled paper scenario S4.a (4 robots, 4 blocks)");
         visible.add_options()("help,h", "show this help")("json", "print one JSON object instead of the account");
-        addPlannerOptions(visible);
-        po::options_description all;
-        all.add(visible).add_options()("scenario", po::value<std::string>(), "scenario file");
-
-        return runGuarded(
-            "run", visible,
-            [&]
+        return runPipelineCommand(
+            "run", arguments, visible, ScenarioArgument::Optional,
+            [&](const PipelineInvocation &invocation)
             {
-                const po::variables_map values = parseArguments(arguments, all, {"scenario"});
-                if (values.count("help") != 0)
-                {
-                    std::cout << visible << "\n";
-                    return static_cast<int>(kExitOk);
-                }
-                const bool json = values.count("json") != 0;
-                const PushrPlannerParameters parameters = plannerParameters(values);
-                const std::string path = values.count("scenario") != 0 ? values["scenario"].as<std::string>()
-                                                                       : bundledScenarioDir() + "/ex3.yaml";
+                const bool json = invocation.json;
+                const std::string path =
+                    optionalString(invocation.values, "scenario").value_or(bundledScenarioDir() + "/ex3.yaml");
                 const Scenario scenario = loadScenario(path);
                 const std::string paper = paperScenarioName(scenario.name);
 
-                const Plan plan = PushrPlanner(parameters).plan(scenario);
+                const Plan plan = PushrPlanner(invocation.parameters).plan(scenario);
                 const std::string failure = planFailure(plan);
                 nlohmann::json result = {{"command", "run"},
                                          {"scenario", scenario.name},
@@ -54,10 +43,7 @@ namespace ompl_pushr::cli
                 if (!failure.empty())
                 {
                     result["message"] = failure;
-                    if (json)
-                        std::cout << result.dump(2) << "\n";
-                    std::cerr << "pushr: " << scenario.name << ": " << failure << "\n";
-                    return static_cast<int>(kExitNotSolved);
+                    return reportPlanFailure("pushr", scenario, failure, json, result);
                 }
 
                 MonteCarloOptions options;

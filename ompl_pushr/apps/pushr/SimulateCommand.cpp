@@ -7,7 +7,6 @@
 #include <optional>
 #include <sstream>
 
-#include "CliSupport.h"
 #include "Commands.h"
 #include "PipelineSupport.h"
 #include "ompl_pushr/io/ScenarioLoader.h"
@@ -47,22 +46,11 @@ namespace ompl_pushr::cli
             "command-delay", po::value<unsigned>()->default_value(0), "actuation error: delay, control periods")(
             "svg", po::value<std::string>(), "draw the plan and the executed trial 1 as SVG")(
             "json", "print one JSON object instead of the summary");
-        addPlannerOptions(visible);
-        po::options_description all;
-        all.add(visible).add_options()("scenario", po::value<std::string>()->required(), "scenario file");
-
-        return runGuarded(
-            "simulate", visible,
-            [&]
+        return runPipelineCommand(
+            "simulate", arguments, visible, ScenarioArgument::Required,
+            [&](const PipelineInvocation &invocation)
             {
-                const po::variables_map values = parseArguments(arguments, all, {"scenario"});
-                if (values.count("help") != 0)
-                {
-                    std::cout << visible << "\n";
-                    return static_cast<int>(kExitOk);
-                }
-                const bool json = values.count("json") != 0;
-                const PushrPlannerParameters parameters = plannerParameters(values);
+                const po::variables_map &values = invocation.values;
                 MonteCarloOptions options;
                 options.trials = values["trials"].as<std::size_t>();
                 options.seed = values["seed"].as<std::uint64_t>();
@@ -84,31 +72,19 @@ namespace ompl_pushr::cli
                 options.trial.actuation = {actuation};
 
                 const Scenario scenario = loadScenario(values["scenario"].as<std::string>());
-                const std::optional<std::string> svgPath =
-                    values.count("svg") != 0 ? std::optional<std::string>(values["svg"].as<std::string>())
-                                             : std::nullopt;
+                const std::optional<std::string> svgPath = optionalString(values, "svg");
                 std::unique_ptr<AtomicFileWriter> svgWriter = svgPath ? openOutput(*svgPath, "--svg") : nullptr;
 
                 std::cerr << "pushr simulate: planning " << scenario.name << "...\n";
-                const Plan plan = PushrPlanner(parameters).plan(scenario);
-                nlohmann::json planJson = {{"status", planStatusName(plan)},
-                                           {"valid", plan.valid},
-                                           {"planning_time_s", plan.planningTime},
-                                           {"makespan_s", plan.makespan},
-                                           {"assignment", assignmentJson(scenario, plan)}};
+                const Plan plan = PushrPlanner(invocation.parameters).plan(scenario);
+                const nlohmann::json planJson = planSummaryJson(scenario, plan);
                 const std::string failure = planFailure(plan);
                 if (!failure.empty())
-                {
-                    if (json)
-                        std::cout << nlohmann::json{{"command", "simulate"},
-                                                    {"scenario", scenario.name},
-                                                    {"plan", planJson},
-                                                    {"message", failure}}
-                                         .dump(2)
-                                  << "\n";
-                    std::cerr << "pushr simulate: " << scenario.name << ": " << failure << "\n";
-                    return static_cast<int>(kExitNotSolved);
-                }
+                    return reportPlanFailure("pushr simulate", scenario, failure, invocation.json,
+                                             {{"command", "simulate"},
+                                              {"scenario", scenario.name},
+                                              {"plan", planJson},
+                                              {"message", failure}});
 
                 if (svgWriter)
                     options.traceTrial = 0;
@@ -121,7 +97,7 @@ namespace ompl_pushr::cli
                     svgWriter->commit();
                 }
 
-                if (json)
+                if (invocation.json)
                 {
                     nlohmann::json result = trialSummaryJson(summary);
                     result["command"] = "simulate";

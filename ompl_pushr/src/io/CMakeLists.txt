@@ -12,5 +12,6 @@ ompl_pushr_add_library(io
         EcbsTaFormat.cpp
         ClcbsInstanceFormat.cpp
         MPCParametersYaml.cpp
+        detail/YamlReading.cpp
     DEPENDS
         ompl_pushr::plan ompl_pushr::assignment ompl_pushr::multirobot ompl_pushr::control yaml-cpp nlohmann_json::nlohmann_json)

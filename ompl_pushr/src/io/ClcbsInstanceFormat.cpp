@@ -1,17 +1,16 @@
 #include "ompl_pushr/io/ClcbsInstanceFormat.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <set>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "detail/YamlReading.h"
 #include "ompl_pushr/io/AtomicFileWriter.h"
 #include "ompl_pushr/io/InputError.h"
 
@@ -29,68 +28,11 @@ namespace ompl_pushr
 
     namespace
     {
+        using namespace detail;
+
         /** The benchmark's largest file (300 x 300, 100 agents, 100 obstacles) is 10 kB. */
         constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
-        constexpr std::size_t kMaxQuotedChars = 60;
         constexpr double kBoundsTolerance = 1e-9;
-
-        /** A short one-line rendering of a node for messages; bounded, since YAML aliases can make
-            a small file describe a huge tree. */
-        void describeInto(const YAML::Node &node, std::string &out)
-        {
-            if (out.size() > kMaxQuotedChars)
-                return;
-            if (!node.IsDefined() || node.IsNull())
-            {
-                out += "null";
-                return;
-            }
-            if (node.IsScalar())
-            {
-                std::string text = node.Scalar().empty() ? std::string("''") : node.Scalar();
-                std::replace_if(
-                    text.begin(), text.end(), [](unsigned char c) { return std::iscntrl(c) != 0; }, ' ');
-                out += text;
-                return;
-            }
-            const bool isMap = node.IsMap();
-            out += isMap ? "{" : "[";
-            bool first = true;
-            for (const auto &item : node)
-            {
-                if (out.size() > kMaxQuotedChars)
-                    break;
-                if (!first)
-                    out += ", ";
-                first = false;
-                if (isMap)
-                {
-                    describeInto(item.first, out);
-                    out += ": ";
-                    describeInto(item.second, out);
-                }
-                else
-                    describeInto(item, out);
-            }
-            out += isMap ? "}" : "]";
-        }
-
-        std::string describe(const YAML::Node &node)
-        {
-            std::string out;
-            describeInto(node, out);
-            if (out.size() > kMaxQuotedChars)
-                out = out.substr(0, kMaxQuotedChars) + "...";
-            return out;
-        }
-
-        std::string formatNumber(double value)
-        {
-            std::ostringstream out;
-            out.precision(6);
-            out << value;
-            return out.str();
-        }
 
         class InstanceReader
         {
@@ -101,7 +43,7 @@ namespace ompl_pushr
             {
                 const YAML::Node root = load();
                 if (!root.IsMap())
-                    fail("", "expected a mapping with 'map' and 'agents'", describe(root));
+                    fail("", "expected a mapping with 'map' and 'agents'", describeNode(root));
                 requireOnlyKeys(root, "", {"map", "agents"});
 
                 ClcbsInstance instance;
@@ -155,7 +97,7 @@ namespace ompl_pushr
             {
                 const YAML::Node child = parent[name];
                 if (!child.IsDefined())
-                    fail(join(parentKey, name), "missing");
+                    fail(memberKey(parentKey, name), "missing");
                 return child;
             }
 
@@ -164,57 +106,51 @@ namespace ompl_pushr
             {
                 for (const auto &item : node)
                 {
-                    const std::string name = item.first.IsScalar() ? item.first.Scalar() : describe(item.first);
+                    const std::string name = item.first.IsScalar() ? item.first.Scalar() : describeNode(item.first);
                     if (allowed.count(name) == 0)
                     {
                         std::string expected;
                         for (const auto &candidate : allowed)
                             expected += (expected.empty() ? "" : ", ") + candidate;
-                        fail(join(key, name), "unknown key (expected " + expected + ")");
+                        fail(memberKey(key, name), "unknown key (expected " + expected + ")");
                     }
                 }
-            }
-
-            static std::string join(const std::string &parent, const std::string &child)
-            {
-                return parent.empty() ? child : parent + "." + child;
             }
 
             double number(const YAML::Node &node, const std::string &key) const
             {
                 if (!node.IsScalar())
-                    fail(key, "expected a number", describe(node));
+                    fail(key, "expected a number", describeNode(node));
                 const std::string &text = node.Scalar();
                 errno = 0;
                 char *end = nullptr;
                 const double value = std::strtod(text.c_str(), &end);
                 if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-                    fail(key, "expected a number", describe(node));
+                    fail(key, "expected a number", describeNode(node));
                 if (!std::isfinite(value))
-                    fail(key, "expected a finite number", describe(node));
+                    fail(key, "expected a finite number", describeNode(node));
                 return value;
             }
 
             std::vector<double> numbers(const YAML::Node &node, const std::string &key, std::size_t count) const
             {
                 if (!node.IsSequence() || node.size() != count)
-                    fail(key, "expected a list of " + std::to_string(count) + " numbers", describe(node));
+                    fail(key, "expected a list of " + std::to_string(count) + " numbers", describeNode(node));
                 std::vector<double> values;
                 for (std::size_t i = 0; i < count; ++i)
-                    values.push_back(number(node[i], key + "[" + std::to_string(i) + "]"));
+                    values.push_back(number(node[i], elementKey(key, i)));
                 return values;
             }
 
             void readMap(const YAML::Node &map, ClcbsInstance &instance) const
             {
                 if (!map.IsMap())
-                    fail("map", "expected a mapping with 'dimensions' and 'obstacles'", describe(map));
+                    fail("map", "expected a mapping with 'dimensions' and 'obstacles'", describeNode(map));
                 requireOnlyKeys(map, "map", {"dimensions", "obstacles"});
                 const std::vector<double> dimensions = numbers(require(map, "dimensions", "map"), "map.dimensions", 2);
                 for (std::size_t i = 0; i < 2; ++i)
                     if (!(dimensions[i] > 0.0))
-                        fail("map.dimensions[" + std::to_string(i) + "]", "must be positive",
-                             formatNumber(dimensions[i]));
+                        fail(elementKey("map.dimensions", i), "must be positive", formatNumber(dimensions[i]));
                 instance.width = dimensions[0];
                 instance.height = dimensions[1];
 
@@ -227,11 +163,10 @@ namespace ompl_pushr
                 if (!obstacles.IsDefined() || obstacles.IsNull())
                     return;
                 if (!obstacles.IsSequence())
-                    fail("map.obstacles", "expected a list of [x, y] points", describe(obstacles));
+                    fail("map.obstacles", "expected a list of [x, y] points", describeNode(obstacles));
                 for (std::size_t i = 0; i < obstacles.size(); ++i)
                 {
-                    const std::vector<double> point =
-                        numbers(obstacles[i], "map.obstacles[" + std::to_string(i) + "]", 2);
+                    const std::vector<double> point = numbers(obstacles[i], elementKey("map.obstacles", i), 2);
                     // The generator pads empty maps with [-1, -1]; the original inserts it as an
                     // obstacle that lies outside the map and never matters.
                     if (point[0] == -1.0 && point[1] == -1.0)
@@ -244,10 +179,10 @@ namespace ompl_pushr
             {
                 const std::vector<double> values = numbers(node, key, 3);
                 if (values[0] < -kBoundsTolerance || values[0] > instance.width + kBoundsTolerance)
-                    fail(key + "[0]", "x outside the map [0, " + formatNumber(instance.width) + "]",
+                    fail(elementKey(key, 0), "x outside the map [0, " + formatNumber(instance.width) + "]",
                          formatNumber(values[0]));
                 if (values[1] < -kBoundsTolerance || values[1] > instance.height + kBoundsTolerance)
-                    fail(key + "[1]", "y outside the map [0, " + formatNumber(instance.height) + "]",
+                    fail(elementKey(key, 1), "y outside the map [0, " + formatNumber(instance.height) + "]",
                          formatNumber(values[1]));
                 return {values[0], values[1], normalizeAngle(-values[2])};
             }
@@ -255,29 +190,31 @@ namespace ompl_pushr
             void readAgents(const YAML::Node &agents, ClcbsInstance &instance) const
             {
                 if (!agents.IsSequence())
-                    fail("agents", "expected a list of {name, start, goal}", describe(agents));
+                    fail("agents", "expected a list of {name, start, goal}", describeNode(agents));
                 if (agents.size() == 0)
                     fail("agents", "no agents");
                 std::set<std::string> names;
                 for (std::size_t i = 0; i < agents.size(); ++i)
                 {
                     const YAML::Node agent = agents[i];
-                    const std::string key = "agents[" + std::to_string(i) + "]";
+                    const std::string key = elementKey("agents", i);
                     if (!agent.IsMap())
-                        fail(key, "expected a mapping {name, start, goal}", describe(agent));
+                        fail(key, "expected a mapping {name, start, goal}", describeNode(agent));
                     requireOnlyKeys(agent, key, {"name", "start", "goal"});
                     std::string name = "agent" + std::to_string(i);
                     if (agent["name"].IsDefined())
                     {
                         if (!agent["name"].IsScalar() || agent["name"].Scalar().empty())
-                            fail(key + ".name", "expected a name", describe(agent["name"]));
+                            fail(memberKey(key, "name"), "expected a name", describeNode(agent["name"]));
                         name = agent["name"].Scalar();
                     }
                     if (!names.insert(name).second)
-                        fail(key + ".name", "duplicate agent name", name);
+                        fail(memberKey(key, "name"), "duplicate agent name", name);
                     instance.agentNames.push_back(name);
-                    instance.problem.starts.push_back(pose(require(agent, "start", key), key + ".start", instance));
-                    instance.problem.goals.push_back(pose(require(agent, "goal", key), key + ".goal", instance));
+                    instance.problem.starts.push_back(
+                        pose(require(agent, "start", key), memberKey(key, "start"), instance));
+                    instance.problem.goals.push_back(
+                        pose(require(agent, "goal", key), memberKey(key, "goal"), instance));
                 }
             }
 

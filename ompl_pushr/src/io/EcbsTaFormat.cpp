@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "detail/YamlReading.h"
 #include "ompl_pushr/io/AtomicFileWriter.h"
 #include "ompl_pushr/io/InputError.h"
 
@@ -65,7 +66,7 @@ namespace ompl_pushr
                 {
                     const std::string key = item.first.IsScalar() ? item.first.Scalar() : "?";
                     if (!known.count(key))
-                        error(prefix.empty() ? key : prefix + "." + key, "unknown key");
+                        error(detail::memberKey(prefix, key), "unknown key");
                 }
             }
 
@@ -73,7 +74,7 @@ namespace ompl_pushr
             {
                 const YAML::Node value = map[name];
                 if (!value.IsDefined())
-                    error(prefix.empty() ? name : prefix + "." + name, "missing");
+                    error(detail::memberKey(prefix, name), "missing");
                 return value;
             }
 

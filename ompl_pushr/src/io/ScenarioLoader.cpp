@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -16,6 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "detail/YamlReading.h"
 #include "ompl_pushr/io/InputError.h"
 #include "ompl_pushr/validity/Footprint.h"
 
@@ -23,10 +22,10 @@ namespace ompl_pushr
 {
     namespace
     {
+        using namespace detail;
+
         /** Scenario files are a few hundred bytes; anything this large is not one. */
         constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
-        /** Values quoted in messages are cut to this many characters to keep messages on one line. */
-        constexpr std::size_t kMaxQuotedChars = 60;
         /** Poses exactly on the border are legal (the original's starts are); rounding must not reject them. */
         constexpr double kBoundsTolerance = 1e-9;
         /** Counts beyond this are typos, and looping up to them would be slow. */
@@ -35,103 +34,6 @@ namespace ompl_pushr
         const std::set<std::string> kHeaderKeys = {"num_agent",  "num_task",   "num_waypoint", "scale",
                                                    "minx",       "miny",       "maxx",         "maxy",
                                                    "randomness", "block_size", "obstacles"};
-
-        std::string formatNumber(double value)
-        {
-            std::ostringstream out;
-            out.precision(6);
-            out << value;
-            return out.str();
-        }
-
-        /** The flow-style text of a node, cut short. A bounded walk rather than YAML::Dump, because
-            aliases let a tiny file describe an exponentially large tree. */
-        void describeInto(const YAML::Node &node, std::string &out)
-        {
-            if (out.size() > kMaxQuotedChars)
-                return;
-            if (!node.IsDefined() || node.IsNull())
-            {
-                out += "null";
-                return;
-            }
-            if (node.IsScalar())
-            {
-                // Block scalars may span lines; messages stay on one.
-                std::string text = node.Scalar().empty() ? std::string("''") : node.Scalar();
-                std::replace_if(
-                    text.begin(), text.end(), [](unsigned char c) { return std::iscntrl(c) != 0; }, ' ');
-                out += text;
-                return;
-            }
-            const bool isMap = node.IsMap();
-            out += isMap ? "{" : "[";
-            bool first = true;
-            for (const auto &item : node)
-            {
-                if (out.size() > kMaxQuotedChars)
-                    break;
-                if (!first)
-                    out += ", ";
-                first = false;
-                if (isMap)
-                {
-                    describeInto(item.first, out);
-                    out += ": ";
-                    describeInto(item.second, out);
-                }
-                else
-                    describeInto(item, out);
-            }
-            out += isMap ? "}" : "]";
-        }
-
-        std::string describe(const YAML::Node &node)
-        {
-            std::string out;
-            describeInto(node, out);
-            if (out.size() > kMaxQuotedChars)
-                out = out.substr(0, kMaxQuotedChars) + "...";
-            return out;
-        }
-
-        std::string member(const std::string &path, const std::string &key)
-        {
-            return path.empty() ? key : path + "." + key;
-        }
-
-        std::string element(const std::string &path, std::size_t index)
-        {
-            return path + "[" + std::to_string(index) + "]";
-        }
-
-        /** Numbers as YAML 1.2 writes them (including .inf and .nan), independent of the C locale. */
-        std::optional<double> parseNumber(const std::string &text)
-        {
-            std::string lower(text);
-            std::transform(lower.begin(), lower.end(), lower.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            if (lower == ".inf" || lower == "+.inf")
-                return std::numeric_limits<double>::infinity();
-            if (lower == "-.inf")
-                return -std::numeric_limits<double>::infinity();
-            if (lower == ".nan")
-                return std::numeric_limits<double>::quiet_NaN();
-            const char *begin = text.data();
-            const char *end = begin + text.size();
-            if (begin != end && *begin == '+' && end - begin > 1 && begin[1] != '-')
-                ++begin;
-            double value = 0.0;
-            const auto [stop, error] = std::from_chars(begin, end, value);
-            if (stop != end || begin == end)
-                return std::nullopt;
-            if (error == std::errc::result_out_of_range)
-                return *begin == '-' ? -std::numeric_limits<double>::infinity()
-                                     : std::numeric_limits<double>::infinity();
-            if (error != std::errc())
-                return std::nullopt;
-            return value;
-        }
 
         /** The key name if it is carK / taskK with K >= 1 written canonically, else nothing. */
         std::optional<std::size_t> numberedKey(const std::string &key, const std::string &prefix)
@@ -310,7 +212,7 @@ namespace ompl_pushr
                     fail("",
                          "not a PuSHR scenario: expected a YAML mapping of keys (num_agent, scale, minx, ..., car1, "
                          "...)",
-                         describe(root));
+                         describeNode(root));
                 checkUniqueKeys(root, "");
 
                 Scenario scenario;
@@ -338,7 +240,7 @@ namespace ompl_pushr
                     readCarsAndTasks(root, robotCount, scenario);
                 else
                     fail("car1", "expected {start: [x, y, yaw], waypoints: [...]} (format A) or [x, y, yaw] (format B)",
-                         describe(firstCar));
+                         describeNode(firstCar));
 
                 readObstacles(root, scenario);
                 checkPlacement(scenario);
@@ -351,9 +253,9 @@ namespace ompl_pushr
                 for (const auto &item : map)
                 {
                     if (!item.first.IsScalar())
-                        fail(path.empty() ? "<top level>" : path, "keys must be plain names", describe(item.first));
+                        fail(path.empty() ? "<top level>" : path, "keys must be plain names", describeNode(item.first));
                     if (!seen.insert(item.first.Scalar()).second)
-                        fail(member(path, item.first.Scalar()), "duplicate key (YAML would silently keep only one)");
+                        fail(memberKey(path, item.first.Scalar()), "duplicate key (YAML would silently keep only one)");
                 }
             }
 
@@ -361,7 +263,7 @@ namespace ompl_pushr
             {
                 const YAML::Node node = map[key];
                 if (!node.IsDefined())
-                    fail(member(path, key), "missing key");
+                    fail(memberKey(path, key), "missing key");
                 return node;
             }
 
@@ -370,12 +272,12 @@ namespace ompl_pushr
                 if (!node.IsDefined() || node.IsNull())
                     fail(path, "has no value; expected a number");
                 if (!node.IsScalar())
-                    fail(path, "expected a number", describe(node));
-                const std::optional<double> value = parseNumber(node.Scalar());
+                    fail(path, "expected a number", describeNode(node));
+                const std::optional<double> value = parseYamlNumber(node.Scalar());
                 if (!value)
-                    fail(path, "expected a number", describe(node));
+                    fail(path, "expected a number", describeNode(node));
                 if (!std::isfinite(*value))
-                    fail(path, "must be a finite number", describe(node));
+                    fail(path, "must be a finite number", describeNode(node));
                 return *value;
             }
 
@@ -383,7 +285,7 @@ namespace ompl_pushr
             {
                 const double value = number(node, path);
                 if (value <= 0.0)
-                    fail(path, "must be positive", describe(node));
+                    fail(path, "must be positive", describeNode(node));
                 return value;
             }
 
@@ -391,9 +293,9 @@ namespace ompl_pushr
             {
                 const double value = number(node, path);
                 if (value < 0.0 || value != std::floor(value))
-                    fail(path, "must be a whole number >= 0", describe(node));
+                    fail(path, "must be a whole number >= 0", describeNode(node));
                 if (value > kMaxCount)
-                    fail(path, "is implausibly large", describe(node));
+                    fail(path, "is implausibly large", describeNode(node));
                 return static_cast<std::size_t>(value);
             }
 
@@ -401,9 +303,9 @@ namespace ompl_pushr
             Pose2 pose(const YAML::Node &node, const std::string &path) const
             {
                 if (!node.IsSequence() || node.size() != 3)
-                    fail(path, "expected a pose [x, y, yaw]", describe(node));
-                Pose2 result{number(node[0], element(path, 0)), number(node[1], element(path, 1)),
-                             number(node[2], element(path, 2))};
+                    fail(path, "expected a pose [x, y, yaw]", describeNode(node));
+                Pose2 result{number(node[0], elementKey(path, 0)), number(node[1], elementKey(path, 1)),
+                             number(node[2], elementKey(path, 2))};
                 result.yaw = wrappedYaw(result.yaw);
                 requireInside(result.x, result.y, node, path);
                 return result;
@@ -417,7 +319,7 @@ namespace ompl_pushr
                          "lies outside the workspace x in [" + formatNumber(bounds_.minX) + ", " +
                              formatNumber(bounds_.maxX) + "], y in [" + formatNumber(bounds_.minY) + ", " +
                              formatNumber(bounds_.maxY) + "]",
-                         describe(node));
+                         describeNode(node));
             }
 
             void readHeader(const YAML::Node &root, Scenario &scenario)
@@ -429,22 +331,22 @@ namespace ompl_pushr
                 bounds_.maxY = number(required(root, "maxy", ""), "maxy");
                 if (bounds_.maxX <= bounds_.minX)
                     fail("maxx", "must be greater than minx = " + formatNumber(bounds_.minX) + " (inverted bounds)",
-                         describe(root["maxx"]));
+                         describeNode(root["maxx"]));
                 if (bounds_.maxY <= bounds_.minY)
                     fail("maxy", "must be greater than miny = " + formatNumber(bounds_.minY) + " (inverted bounds)",
-                         describe(root["maxy"]));
+                         describeNode(root["maxy"]));
                 scenario.bounds = bounds_;
 
                 if (const YAML::Node randomness = root["randomness"]; randomness.IsDefined())
                 {
                     if (!randomness.IsSequence() || randomness.size() != 3)
-                        fail("randomness", "expected 3 numbers [dx, dy, dyaw]", describe(randomness));
+                        fail("randomness", "expected 3 numbers [dx, dy, dyaw]", describeNode(randomness));
                     double amplitudes[3];
                     for (std::size_t i = 0; i < 3; ++i)
                     {
-                        amplitudes[i] = number(randomness[i], element("randomness", i));
+                        amplitudes[i] = number(randomness[i], elementKey("randomness", i));
                         if (amplitudes[i] < 0.0)
-                            fail(element("randomness", i), "must not be negative", describe(randomness[i]));
+                            fail(elementKey("randomness", i), "must not be negative", describeNode(randomness[i]));
                     }
                     scenario.randomness = {amplitudes[0], amplitudes[1], amplitudes[2]};
                 }
@@ -476,19 +378,20 @@ namespace ompl_pushr
             {
                 for (const auto &item : map)
                     if (known.count(item.first.Scalar()) == 0)
-                        warn(member(path, item.first.Scalar()), "unknown key, ignored");
+                        warn(memberKey(path, item.first.Scalar()), "unknown key, ignored");
             }
 
             void addBlock(Scenario &scenario, const YAML::Node &poses, std::size_t first, const std::string &path,
                           std::string name)
             {
                 Block block;
-                block.start = pose(poses[first], element(path, first));
-                block.goal = pose(poses[first + 1], element(path, first + 1));
+                block.start = pose(poses[first], elementKey(path, first));
+                block.goal = pose(poses[first + 1], elementKey(path, first + 1));
                 block.size = blockSize_;
                 block.name = std::move(name);
                 scenario.blocks.push_back(block);
-                origins_.push_back({element(path, first), element(path, first + 1), poses[first], poses[first + 1]});
+                origins_.push_back(
+                    {elementKey(path, first), elementKey(path, first + 1), poses[first], poses[first + 1]});
             }
 
             void readPerCarWaypoints(const YAML::Node &root, std::size_t robotCount, Scenario &scenario)
@@ -510,28 +413,29 @@ namespace ompl_pushr
                     const YAML::Node car = root[key];
                     if (!car.IsMap())
                         fail(key, "expected {start: [x, y, yaw], waypoints: [...]} as for car1 (format A)",
-                             describe(car));
+                             describeNode(car));
                     checkUniqueKeys(car, key);
                     warnUnknownMembers(car, key, {"start", "waypoints"});
-                    scenario.robots.push_back({key, pose(required(car, "start", key), member(key, "start"))});
+                    scenario.robots.push_back({key, pose(required(car, "start", key), memberKey(key, "start"))});
 
-                    const std::string path = member(key, "waypoints");
+                    const std::string path = memberKey(key, "waypoints");
                     const YAML::Node waypoints = required(car, "waypoints", key);
                     if (!waypoints.IsSequence())
-                        fail(path, "expected a list of poses [[block start], [block goal], ...]", describe(waypoints));
+                        fail(path, "expected a list of poses [[block start], [block goal], ...]",
+                             describeNode(waypoints));
                     const std::size_t poseCount = waypoints.size();
                     if (poseCount == 1)
-                        fail(path, "has 1 pose; a block needs a start and a goal pose", describe(waypoints));
+                        fail(path, "has 1 pose; a block needs a start and a goal pose", describeNode(waypoints));
                     if (poseCount % 2 != 0)
                         fail(path,
                              "has an odd number of poses (" + std::to_string(poseCount) +
                                  "); waypoints come in [block start, block goal] pairs",
-                             describe(waypoints));
+                             describeNode(waypoints));
                     if (waypointCount_ && poseCount != *waypointCount_)
                         fail(path,
                              "has " + std::to_string(poseCount) + " poses but num_waypoint is " +
                                  std::to_string(*waypointCount_),
-                             describe(waypoints));
+                             describeNode(waypoints));
                     std::vector<int> pushed;
                     for (std::size_t i = 0; i < poseCount; i += 2)
                     {
@@ -556,7 +460,7 @@ namespace ompl_pushr
                     const std::string key = "car" + std::to_string(k);
                     const YAML::Node car = root[key];
                     if (!car.IsSequence())
-                        fail(key, "expected a pose [x, y, yaw] as for car1 (format B)", describe(car));
+                        fail(key, "expected a pose [x, y, yaw] as for car1 (format B)", describeNode(car));
                     scenario.robots.push_back({key, pose(car, key)});
                 }
 
@@ -577,14 +481,14 @@ namespace ompl_pushr
                         fail(key, "missing key (num_task is " + std::to_string(taskCount) + ")");
                     const YAML::Node task = root[key];
                     if (!task.IsSequence())
-                        fail(key, "expected [[block start x, y, yaw], [block goal x, y, yaw]]", describe(task));
+                        fail(key, "expected [[block start x, y, yaw], [block goal x, y, yaw]]", describeNode(task));
                     if (task.size() == 1)
-                        fail(key, "has 1 pose; a task needs a block start and a goal pose", describe(task));
+                        fail(key, "has 1 pose; a task needs a block start and a goal pose", describeNode(task));
                     if (task.size() != 2)
                         fail(key,
                              "has " + std::to_string(task.size()) +
                                  " poses; a task is exactly [block start, block goal]",
-                             describe(task));
+                             describeNode(task));
                     addBlock(scenario, task, 0, key, key);
                 }
             }
@@ -597,43 +501,43 @@ namespace ompl_pushr
                 if (!obstacles.IsSequence())
                     fail("obstacles",
                          "expected a list of {box: [x, y, yaw, length, width]} or {circle: [x, y, radius]}",
-                         describe(obstacles));
+                         describeNode(obstacles));
                 for (std::size_t i = 0; i < obstacles.size(); ++i)
                 {
-                    const std::string path = element("obstacles", i);
+                    const std::string path = elementKey("obstacles", i);
                     const YAML::Node entry = obstacles[i];
                     if (!entry.IsMap())
                         fail(path, "expected {box: [x, y, yaw, length, width]} or {circle: [x, y, radius]}",
-                             describe(entry));
+                             describeNode(entry));
                     checkUniqueKeys(entry, path);
                     warnUnknownMembers(entry, path, {"box", "circle"});
                     const YAML::Node box = entry["box"];
                     const YAML::Node circle = entry["circle"];
                     if (box.IsDefined() == circle.IsDefined())
                         fail(path, "needs exactly one shape, box: [x, y, yaw, length, width] or circle: [x, y, radius]",
-                             describe(entry));
+                             describeNode(entry));
                     if (box.IsDefined())
                     {
-                        const std::string key = member(path, "box");
+                        const std::string key = memberKey(path, "box");
                         if (!box.IsSequence() || box.size() != 5)
-                            fail(key, "expected [x, y, yaw, length, width]", describe(box));
+                            fail(key, "expected [x, y, yaw, length, width]", describeNode(box));
                         OrientedBox shape;
-                        shape.centerX = number(box[0], element(key, 0));
-                        shape.centerY = number(box[1], element(key, 1));
-                        shape.yaw = wrappedYaw(number(box[2], element(key, 2)));
-                        shape.halfLength = positiveNumber(box[3], element(key, 3)) / 2.0;
-                        shape.halfWidth = positiveNumber(box[4], element(key, 4)) / 2.0;
+                        shape.centerX = number(box[0], elementKey(key, 0));
+                        shape.centerY = number(box[1], elementKey(key, 1));
+                        shape.yaw = wrappedYaw(number(box[2], elementKey(key, 2)));
+                        shape.halfLength = positiveNumber(box[3], elementKey(key, 3)) / 2.0;
+                        shape.halfWidth = positiveNumber(box[4], elementKey(key, 4)) / 2.0;
                         requireInside(shape.centerX, shape.centerY, box, key);
                         scenario.boxObstacles.push_back(shape);
                         obstacleKeys_.push_back(path);
                     }
                     else
                     {
-                        const std::string key = member(path, "circle");
+                        const std::string key = memberKey(path, "circle");
                         if (!circle.IsSequence() || circle.size() != 3)
-                            fail(key, "expected [x, y, radius]", describe(circle));
-                        Circle shape{number(circle[0], element(key, 0)), number(circle[1], element(key, 1)),
-                                     positiveNumber(circle[2], element(key, 2))};
+                            fail(key, "expected [x, y, radius]", describeNode(circle));
+                        Circle shape{number(circle[0], elementKey(key, 0)), number(circle[1], elementKey(key, 1)),
+                                     positiveNumber(circle[2], elementKey(key, 2))};
                         requireInside(shape.centerX, shape.centerY, circle, key);
                         scenario.circleObstacles.push_back(shape);
                         circleKeys_.push_back(path);
@@ -670,22 +574,24 @@ namespace ompl_pushr
                             fail(origins_[j].startKey,
                                  "block starts " + formatNumber(starts) + " m from " + origins_[i].startKey +
                                      ", closer than the block size " + formatNumber(minimum) + " m",
-                                 describe(origins_[j].startNode));
+                                 describeNode(origins_[j].startNode));
                         const double goals = distanceXY(blocks[i].goal, blocks[j].goal);
                         if (goals < minimum)
                             fail(origins_[j].goalKey,
                                  "block goal is " + formatNumber(goals) + " m from " + origins_[i].goalKey +
                                      ", closer than the block size " + formatNumber(minimum) + " m",
-                                 describe(origins_[j].goalNode));
+                                 describeNode(origins_[j].goalNode));
                     }
                 for (std::size_t j = 0; j < blocks.size(); ++j)
                 {
                     if (const std::string obstacle = obstacleAt(scenario, blocks[j].start.x, blocks[j].start.y);
                         !obstacle.empty())
-                        fail(origins_[j].startKey, "block starts inside " + obstacle, describe(origins_[j].startNode));
+                        fail(origins_[j].startKey, "block starts inside " + obstacle,
+                             describeNode(origins_[j].startNode));
                     if (const std::string obstacle = obstacleAt(scenario, blocks[j].goal.x, blocks[j].goal.y);
                         !obstacle.empty())
-                        fail(origins_[j].goalKey, "block goal lies inside " + obstacle, describe(origins_[j].goalNode));
+                        fail(origins_[j].goalKey, "block goal lies inside " + obstacle,
+                             describeNode(origins_[j].goalNode));
                 }
                 const double carWidth = 2.0 * Footprint::mushrCar().halfWidth;
                 const auto &robots = scenario.robots;

@@ -57,10 +57,11 @@ namespace ompl_pushr
             footprints' displacement bound within a sub-interval is this small and then counts a
             contact. 0 = 2 % of the shortest footprint length. */
         double sweepTolerance{0.0};
-        /** \brief Node cap of one low-level search (bounds its memory: ~100 bytes per node). */
-        std::size_t lowLevelNodeLimit{2000000};
-        /** \brief Approximate cap on the constraint tree's memory, megabytes. */
-        double memoryLimitMB{768.0};
+        /** \brief Node cap of one low-level search (bounds its memory: ~120 bytes per node). */
+        std::size_t lowLevelNodeLimit{1000000};
+        /** \brief Approximate cap on the constraint tree's memory, megabytes. With the low level's node
+            cap and the per-robot pose caches (64 MB in all) a search stays under ~750 MB. */
+        double memoryLimitMB{512.0};
         /** \brief Low-level expansions between two evaluations of the termination condition. */
         std::size_t terminationCheckInterval{128};
 

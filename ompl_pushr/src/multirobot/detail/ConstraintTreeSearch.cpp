@@ -1,7 +1,9 @@
 #include "ConstraintTreeSearch.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
 
 namespace ompl_pushr::detail
 {
@@ -49,91 +51,123 @@ namespace ompl_pushr::detail
             }
         };
 
-        /** Finds the earliest conflict of a set of paths and counts them all (the tie-breaker). */
+        /** Finds the earliest conflict of a set of paths and counts them all (the tie-breaker). A pair's
+            conflicts depend only on its two (immutable) paths, so they are memoised by path ids: a child
+            node, which differs from its parent in one path, only scans the pairs with that path. */
         class ConflictScanner
         {
         public:
-            ConflictScanner(PlanningContext &context, const std::vector<int> &group)
-                : context_(context), group_(group), sweeps_(group.size())
+            ConflictScanner(PlanningContext &context, const std::vector<int> &group) : context_(context), group_(group)
             {
             }
 
             void scan(TreeNode &node)
             {
-                const SearchSettings &settings = context_.settings();
                 const int members = static_cast<int>(group_.size());
-                const int steps = [&]
-                {
-                    int longest = 0;
-                    for (const auto &path : node.paths)
-                        longest = std::max(longest, path->arrival());
-                    return longest;
-                }();
-                const int window = static_cast<int>(settings.parameters.constraintSteps);
                 node.hasConflict = false;
                 node.conflictCount = 0;
-                if (settings.parameters.checkBetweenSteps)
-                {
-                    // Motions of the same step are compared in lock-step; after its arrival a robot waits.
-                    for (int step = 0; step < steps; ++step)
+                int bestStep = std::numeric_limits<int>::max();
+                int bestA = -1, bestB = -1;
+                for (int a = 0; a < members; ++a)
+                    for (int b = a + 1; b < members; ++b)
                     {
-                        for (int m = 0; m < members; ++m)
-                            sweeps_[m] = context_.robot(group_[m]).robotSweep(node.paths[m]->poseAt(step),
-                                                                              node.paths[m]->motionAt(step));
-                        for (int a = 0; a < members; ++a)
-                            for (int b = a + 1; b < members; ++b)
-                            {
-                                SweptContact contact;
-                                if (!sweptOverlap(sweeps_[a], sweeps_[b], settings.sweepTolerance, &contact))
-                                    continue;
-                                if (node.conflictCount++ == 0)
-                                {
-                                    // Inflated by the bisection's slack on both sides, each box is
-                                    // overlapped by the other robot's footprint at the contact
-                                    // itself, so the constrained robot's old motion is sure to
-                                    // violate its constraint (progress).
-                                    const double slack = std::sqrt(2.0) * (contact.extraA + contact.extraB);
-                                    node.hasConflict = true;
-                                    node.conflict.a = a;
-                                    node.conflict.b = b;
-                                    node.conflict.step = step;
-                                    node.conflict.forA = {frameAt(sweeps_[b], contact.fraction, slack), step,
-                                                          step + window};
-                                    node.conflict.forB = {frameAt(sweeps_[a], contact.fraction, slack), step,
-                                                          step + window};
-                                }
-                            }
-                    }
-                    return;
-                }
-                std::vector<BoxFrame> frames(members);
-                for (int instant = 0; instant <= steps; ++instant)
-                {
-                    for (int m = 0; m < members; ++m)
-                        frames[m] =
-                            frameAt(context_.robot(group_[m]).robotSweep(node.paths[m]->poseAt(instant), {}), 0.0, 0.0);
-                    for (int a = 0; a < members; ++a)
-                        for (int b = a + 1; b < members; ++b)
+                        const PairConflicts pair = pairConflicts(node, a, b);
+                        node.conflictCount += pair.count;
+                        if (pair.count > 0 && pair.firstStep < bestStep)
                         {
-                            if (boundingCirclesDisjoint(frames[a], frames[b]) || !overlaps(frames[a], frames[b]))
-                                continue;
-                            if (node.conflictCount++ == 0)
-                            {
-                                node.hasConflict = true;
-                                node.conflict.a = a;
-                                node.conflict.b = b;
-                                node.conflict.step = instant;
-                                node.conflict.forA = {frames[b], instant, instant + window};
-                                node.conflict.forB = {frames[a], instant, instant + window};
-                            }
+                            bestStep = pair.firstStep;
+                            bestA = a;
+                            bestB = b;
                         }
-                }
+                    }
+                if (bestA < 0)
+                    return;
+                node.hasConflict = true;
+                node.conflict = conflictAt(node, bestA, bestB, bestStep);
             }
 
+            /** Bytes held by the memo. */
+            std::size_t memoryBytes() const { return memo_.size() * (sizeof(PairConflicts) + 32); }
+
         private:
+            struct PairConflicts
+            {
+                int firstStep;
+                int count;
+            };
+
+            bool swept() const { return context_.settings().parameters.checkBetweenSteps; }
+
+            SweptFootprint sweepOf(const TreeNode &node, int member, int step) const
+            {
+                const AgentPath &path = *node.paths[member];
+                return context_.robot(group_[member]).robotSweep(path.poseAt(step), path.motionAt(step));
+            }
+
+            /** Whether members a and b collide in step (swept) or at instant (instant-only) \e step. */
+            bool collide(const TreeNode &node, int a, int b, int step, SweptContact *contact) const
+            {
+                const SweptFootprint sweepA = sweepOf(node, a, step);
+                const SweptFootprint sweepB = sweepOf(node, b, step);
+                if (swept())
+                    return sweptOverlap(sweepA, sweepB, context_.settings().sweepTolerance, contact);
+                const BoxFrame frameA = frameAt(sweepA, 0.0, 0.0);
+                const BoxFrame frameB = frameAt(sweepB, 0.0, 0.0);
+                return !boundingCirclesDisjoint(frameA, frameB) && overlaps(frameA, frameB);
+            }
+
+            PairConflicts pairConflicts(const TreeNode &node, int a, int b)
+            {
+                const std::uint64_t key = (node.paths[a]->id << 32) | node.paths[b]->id;
+                const auto found = memo_.find(key);
+                if (found != memo_.end())
+                    return found->second;
+                // Motions of the same step are compared in lock-step; after its arrival a robot waits.
+                // Swept: steps 0 .. last arrival - 1; instant-only: instants 0 .. last arrival.
+                const int last = std::max(node.paths[a]->arrival(), node.paths[b]->arrival());
+                const int end = swept() ? last : last + 1;
+                PairConflicts pair{std::numeric_limits<int>::max(), 0};
+                for (int step = 0; step < end; ++step)
+                    if (collide(node, a, b, step, nullptr))
+                    {
+                        pair.firstStep = std::min(pair.firstStep, step);
+                        ++pair.count;
+                    }
+                memo_.emplace(key, pair);
+                return pair;
+            }
+
+            Conflict conflictAt(const TreeNode &node, int a, int b, int step) const
+            {
+                const int window = static_cast<int>(context_.settings().parameters.constraintSteps);
+                Conflict conflict;
+                conflict.a = a;
+                conflict.b = b;
+                conflict.step = step;
+                const SweptFootprint sweepA = sweepOf(node, a, step);
+                const SweptFootprint sweepB = sweepOf(node, b, step);
+                if (swept())
+                {
+                    SweptContact contact;
+                    sweptOverlap(sweepA, sweepB, context_.settings().sweepTolerance, &contact);
+                    // Inflated by the bisection's slack on both sides, each box is overlapped by the
+                    // other robot's footprint at the contact itself, so the constrained robot's old
+                    // motion is sure to violate its constraint (progress).
+                    const double slack = std::sqrt(2.0) * (contact.extraA + contact.extraB);
+                    conflict.forA = {frameAt(sweepB, contact.fraction, slack), step, step + window};
+                    conflict.forB = {frameAt(sweepA, contact.fraction, slack), step, step + window};
+                }
+                else
+                {
+                    conflict.forA = {frameAt(sweepB, 0.0, 0.0), step, step + window};
+                    conflict.forB = {frameAt(sweepA, 0.0, 0.0), step, step + window};
+                }
+                return conflict;
+            }
+
             PlanningContext &context_;
             const std::vector<int> &group_;
-            std::vector<SweptFootprint> sweeps_;
+            std::unordered_map<std::uint64_t, PairConflicts> memo_;
         };
 
         const char *describe(LowLevelOutcome outcome)
@@ -171,6 +205,7 @@ namespace ompl_pushr::detail
         SearchStatistics &statistics = context.statistics();
         ConstraintTable table;
 
+        std::uint64_t nextPathId = 0;
         auto root = std::make_unique<TreeNode>();
         for (int m = 0; m < members; ++m)
         {
@@ -191,6 +226,7 @@ namespace ompl_pushr::detail
                 return result;
             }
             root->cost += found.path.cost;
+            found.path.id = nextPathId++;
             root->paths.push_back(std::make_shared<const AgentPath>(std::move(found.path)));
         }
 
@@ -255,6 +291,7 @@ namespace ompl_pushr::detail
                 auto child = std::make_unique<TreeNode>();
                 child->paths = node->paths;
                 child->cost = node->cost - node->paths[member]->cost + found.path.cost;
+                found.path.id = nextPathId++;
                 child->paths[member] = std::make_shared<const AgentPath>(std::move(found.path));
                 child->constraints = std::move(link);
                 child->id = nextId++;
@@ -263,7 +300,7 @@ namespace ompl_pushr::detail
                 liveBytes += static_cast<double>(child->bytes);
                 push(std::move(child));
             }
-            if (liveBytes > memoryLimit)
+            if (liveBytes + static_cast<double>(scanner.memoryBytes()) > memoryLimit)
             {
                 result.status = GroupResult::Status::MemoryLimit;
                 result.message = "the constraint tree outgrew its memory limit";

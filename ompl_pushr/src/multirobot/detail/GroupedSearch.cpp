@@ -71,6 +71,9 @@ namespace ompl_pushr::detail
                 const std::size_t from = g > 0 ? g : 1;
                 groups[into].insert(groups[into].end(), groups[from].begin(), groups[from].end());
                 groups.erase(groups.begin() + static_cast<std::ptrdiff_t>(from));
+                // The merged group no longer sees its own robots parked at their starts.
+                for (const int robot : groups[into])
+                    context.forgetStaticChecks(robot);
                 g = into;
                 continue;
             }

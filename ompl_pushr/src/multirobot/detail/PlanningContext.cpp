@@ -185,6 +185,10 @@ namespace ompl_pushr::detail
         }
         obstacles_ = std::make_unique<StaticObstacleIndex>(environment, queryReach_);
         holonomic_.resize(robots_.size());
+        // About 64 MB of pose caches in all (40 bytes a pose), at most 10 MB a robot.
+        const std::size_t cacheSlots = std::min<std::size_t>(1 << 18, (std::size_t(64) << 20) / 40 / robots_.size());
+        for (std::size_t i = 0; i < robots_.size(); ++i)
+            poseCaches_.push_back(std::make_unique<PoseCache>(cacheSlots));
         lowLevel_ = std::make_unique<SpaceTimeAStar>(settings_);
     }
 
@@ -375,6 +379,7 @@ namespace ompl_pushr::detail
         query.holonomic = holonomic(robot);
         query.constraints = &constraints;
         query.moving = &moving;
+        query.poseCache = poseCaches_[robot].get();
         return query;
     }
 

@@ -52,6 +52,9 @@ namespace ompl_pushr::detail
         LowLevelQuery query(int robot, const StaticObstacleIndex &obstacles, const ConstraintTable &constraints,
                             const MovingObstacles &moving);
 
+        /** \brief Forgets the cached static checks of \e robot (its static world changed). */
+        void forgetStaticChecks(int robot) { poseCaches_[robot]->forgetStaticChecks(); }
+
         /** \brief Runs the low level, adding to the statistics. */
         LowLevelResult plan(const LowLevelQuery &query, const ompl::base::PlannerTerminationCondition &ptc);
 
@@ -74,6 +77,7 @@ namespace ompl_pushr::detail
         double queryReach_{0.0};
         std::unique_ptr<StaticObstacleIndex> obstacles_;
         std::vector<std::unique_ptr<HolonomicHeuristic>> holonomic_;
+        std::vector<std::unique_ptr<PoseCache>> poseCaches_;
         std::unique_ptr<SpaceTimeAStar> lowLevel_;
         SearchStatistics statistics_;
     };

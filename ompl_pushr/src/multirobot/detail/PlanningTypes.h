@@ -74,6 +74,7 @@ namespace ompl_pushr::detail
         std::vector<Pose2> poses;
         std::vector<CarMotion> motions;  ///< motions[k] joins poses[k] and poses[k + 1]
         double cost{0.0};
+        std::uint64_t id{0};  ///< unique within a search: paths are immutable, so an id names a path
 
         int arrival() const { return static_cast<int>(poses.size()) - 1; }
         const Pose2 &poseAt(int step) const { return poses[std::min<std::size_t>(step, poses.size() - 1)]; }

@@ -173,11 +173,19 @@ namespace ompl_pushr::detail
 
     bool SpaceTimeAStar::motionValid(const PoseFrame &from, const CarMotion &motion, int step) const
     {
+        return staticClear(from, motion) && dynamicClear(from, motion, step);
+    }
+
+    bool SpaceTimeAStar::staticClear(const PoseFrame &from, const CarMotion &motion) const
+    {
+        return motion.isWait() ||
+               !query_->obstacles->collides(query_->robot->staticSweep(from, motion), settings_.sweepTolerance);
+    }
+
+    bool SpaceTimeAStar::dynamicClear(const PoseFrame &from, const CarMotion &motion, int step) const
+    {
         const RobotPlanningModel &robot = *query_->robot;
         const double tolerance = settings_.sweepTolerance;
-        if (!motion.isWait() && query_->obstacles->collides(robot.staticSweep(from, motion), tolerance))
-            return false;
-
         const ConstraintTable &constraints = *query_->constraints;
         const MovingObstacles &moving = *query_->moving;
         if (constraints.empty() && moving.empty())
@@ -239,7 +247,7 @@ namespace ompl_pushr::detail
         return estimate;
     }
 
-    double SpaceTimeAStar::steeringDistance(double x, double y, double yaw) const
+    double SpaceTimeAStar::steeringDistance(double x, double y, double yaw, PoseCache::Entry *cached) const
     {
         // Far from the goal the Euclidean term is within a few turning radii of the steering distance,
         // and OMPL's Reeds-Shepp distance costs ~9 us (48 candidate words).
@@ -247,12 +255,21 @@ namespace ompl_pushr::detail
         const double range = query_->robot->steeringHeuristicRange;
         if (dx * dx + dy * dy > range * range)
             return 0.0;
+        if (cached != nullptr && !std::isnan(cached->steeringDistance))
+            return cached->steeringDistance;
         setSE2(from_, x, y, yaw);
-        return query_->robot->steering->distance(from_, to_);
+        const double distance = query_->robot->steering->distance(from_, to_);
+        if (cached != nullptr)
+            cached->steeringDistance = distance;
+        return distance;
     }
 
-    bool SpaceTimeAStar::tryShot(std::uint32_t nodeIndex, AgentPath &path)
+    bool SpaceTimeAStar::tryShot(std::uint32_t nodeIndex, PoseCache::Entry *cached, AgentPath &path)
     {
+        // A shot the static world blocks stays blocked: known from an earlier replan, it costs nothing.
+        const bool staticKnown = cached != nullptr && (cached->known & PoseCache::kShotBit) != 0;
+        if (staticKnown && (cached->clear & PoseCache::kShotBit) == 0)
+            return false;
         const Node node = nodes_[nodeIndex];
         const RobotPlanningModel &robot = *query_->robot;
         setSE2(from_, node.x, node.y, node.yaw);
@@ -277,8 +294,6 @@ namespace ompl_pushr::detail
             const int gear = length < 0.0 ? -1 : 1;
             for (int k = 0; k < pieces; ++k)
             {
-                if (!motionValid(PoseFrame(pose), motion, time))
-                    return false;
                 cost += stepCost(motion.length, turn, gear, lastTurn, lastGear);
                 lastTurn = turn;
                 lastGear = gear;
@@ -290,6 +305,24 @@ namespace ompl_pushr::detail
         }
         if (time <= lastGoalBlocked_)
             return false;
+        // The static world first (cached per pose), then the constraints and earlier robots.
+        if (!staticKnown)
+        {
+            bool clear = true;
+            for (std::size_t k = 0; clear && k < shotPoses_.size(); ++k)
+                clear = staticClear(PoseFrame(shotPoses_[k]), shotMotions_[k]);
+            if (cached != nullptr)
+            {
+                cached->known |= PoseCache::kShotBit;
+                if (clear)
+                    cached->clear |= PoseCache::kShotBit;
+            }
+            if (!clear)
+                return false;
+        }
+        for (std::size_t k = 0; k < shotPoses_.size(); ++k)
+            if (!dynamicClear(PoseFrame(shotPoses_[k]), shotMotions_[k], node.time + static_cast<int>(k)))
+                return false;
 
         path = tracePath(nodeIndex);
         // tracePath ends with the node's pose; the shot continues from it.
@@ -383,12 +416,14 @@ namespace ompl_pushr::detail
             BinTable::Entry &bin = bins_[keyOf(node.x, node.y, node.yaw, node.time)];
             if (bin.closed)
                 continue;
+            PoseCache::Entry *cached =
+                query.poseCache != nullptr ? query.poseCache->entry(node.x, node.y, node.yaw) : nullptr;
             if (!top.complete)
             {
                 // Lazy heuristic: the costly steering term is computed once a node reaches the top;
                 // if it raises f the node queues again (f only grows, so A*'s order is kept).
-                const double full =
-                    node.g + weight * std::max((top.f - node.g) / weight, steeringDistance(node.x, node.y, node.yaw));
+                const double full = node.g + weight * std::max((top.f - node.g) / weight,
+                                                               steeringDistance(node.x, node.y, node.yaw, cached));
                 if (full > top.f)
                 {
                     push(full, node.g, top.node, true);
@@ -414,7 +449,7 @@ namespace ompl_pushr::detail
                 result.outcome = LowLevelOutcome::Found;
                 break;
             }
-            if (goalDistanceSquared <= shotRadiusSquared && tryShot(top.node, result.path))
+            if (goalDistanceSquared <= shotRadiusSquared && tryShot(top.node, cached, result.path))
             {
                 result.outcome = LowLevelOutcome::Found;
                 break;
@@ -440,7 +475,12 @@ namespace ompl_pushr::detail
                     const Primitive &primitive = robot.primitives[p];
                     x += c * primitive.dx - s * primitive.dy;
                     y += s * primitive.dx + c * primitive.dy;
-                    yaw = normalizeAngle(yaw + primitive.dyaw);
+                    // |dyaw| < pi: one wrap at most (normalizeAngle's fmod is a hot spot here).
+                    yaw += primitive.dyaw;
+                    if (yaw >= M_PI)
+                        yaw -= 2.0 * M_PI;
+                    else if (yaw < -M_PI)
+                        yaw += 2.0 * M_PI;
                     g = node.g + stepCost(primitive.motion.length, primitive.turn, primitive.gear, lastTurn, lastGear);
                     lastTurn = static_cast<std::int8_t>(primitive.turn);
                     lastGear = static_cast<std::int8_t>(primitive.gear);
@@ -449,7 +489,26 @@ namespace ompl_pushr::detail
                 const BinTable::Entry *seen = bins_.find(key);
                 if (seen != nullptr && (seen->closed || seen->bestCost <= g))
                     continue;
-                if (!motionValid(from, wait ? CarMotion{} : robot.primitives[p].motion, node.time))
+                const CarMotion motion = wait ? CarMotion{} : robot.primitives[p].motion;
+                if (!wait)
+                {
+                    const std::uint16_t bit = static_cast<std::uint16_t>(1u << p);
+                    if (cached == nullptr || (cached->known & bit) == 0)
+                    {
+                        const bool clear = staticClear(from, motion);
+                        if (cached != nullptr)
+                        {
+                            cached->known |= bit;
+                            if (clear)
+                                cached->clear |= bit;
+                        }
+                        if (!clear)
+                            continue;
+                    }
+                    else if ((cached->clear & bit) == 0)
+                        continue;
+                }
+                if (!dynamicClear(from, motion, node.time))
                     continue;
                 const double h = cheapHeuristic(x, y, nextTime);
                 if (!std::isfinite(h))

@@ -11,6 +11,7 @@
 #include "HolonomicHeuristic.h"
 #include "PlanningTypes.h"
 #include "StaticObstacleIndex.h"
+#include "PoseCache.h"
 
 namespace ompl_pushr::detail
 {
@@ -24,6 +25,7 @@ namespace ompl_pushr::detail
         const HolonomicHeuristic *holonomic{nullptr};  ///< may be null (no obstacles to go around)
         const ConstraintTable *constraints{nullptr};
         const MovingObstacles *moving{nullptr};
+        PoseCache *poseCache{nullptr};  ///< may be null; kept across the robot's replans
     };
 
     enum class LowLevelOutcome
@@ -65,6 +67,12 @@ namespace ompl_pushr::detail
             (obstacles, bounds, constraints, earlier robots). */
         bool motionValid(const PoseFrame &from, const CarMotion &motion, int step) const;
 
+        /** \brief Whether a motion keeps clear of the static world (obstacles and bounds). */
+        bool staticClear(const PoseFrame &from, const CarMotion &motion) const;
+
+        /** \brief Whether a motion during step \e step keeps clear of the constraints and earlier robots. */
+        bool dynamicClear(const PoseFrame &from, const CarMotion &motion, int step) const;
+
     private:
         struct Node
         {
@@ -89,9 +97,9 @@ namespace ompl_pushr::detail
         /** The heuristic without the steering-distance term (cheap), unweighted. */
         double cheapHeuristic(double x, double y, int time) const;
         /** The steering (Reeds-Shepp or Dubins) distance to the goal. */
-        double steeringDistance(double x, double y, double yaw) const;
+        double steeringDistance(double x, double y, double yaw, PoseCache::Entry *cached) const;
         bool startValid() const;
-        bool tryShot(std::uint32_t nodeIndex, AgentPath &path);
+        bool tryShot(std::uint32_t nodeIndex, PoseCache::Entry *cached, AgentPath &path);
         AgentPath tracePath(std::uint32_t nodeIndex) const;
         double stepCost(double length, int turn, int gear, int lastTurn, int lastGear) const;
         void releaseBuffers();
