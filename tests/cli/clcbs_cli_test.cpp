@@ -89,14 +89,19 @@ TEST_F(ClcbsCommand, PrioritizedPlannerAndUnbatchedSearchAlsoValidate)
 
 // Robot 2 starts 1 cm from an obstacle: closer than the swept check's default tolerance, so the
 // first search sees no way out. A near-touch is no proof, and the retry with a finer tolerance
-// must find the plan (the original benchmark's only false "infeasible" in our runs).
+// must find the plan, for CL-CBS and the prioritized planner alike (the original benchmark's only false "infeasible" in
+// our runs).
 TEST_F(ClcbsCommand, StartNearlyTouchingAnObstacleIsSolvedNotInfeasible)
 {
-    const std::string instance = kBenchmarkDir + "/map300by300/agents70/obstacle/map_300by300_obst100_agents70_ex2.yaml";
-    const CommandRun result = run({instance, "--json", "--time-limit", "60"});
-    ASSERT_EQ(result.exitCode, 0) << result.err;
-    EXPECT_EQ(result.json()["status"], "solved");
-    EXPECT_EQ(result.json()["validated"], true);
+    const std::string instance =
+        kBenchmarkDir + "/map300by300/agents70/obstacle/map_300by300_obst100_agents70_ex2.yaml";
+    for (const char *planner : {"clcbs", "pp"})
+    {
+        const CommandRun result = run({instance, "--json", "--time-limit", "60", "--planner", planner});
+        ASSERT_EQ(result.exitCode, 0) << planner << ": " << result.err;
+        EXPECT_EQ(result.json()["status"], "solved") << planner;
+        EXPECT_EQ(result.json()["validated"], true) << planner;
+    }
 }
 
 TEST_F(ClcbsCommand, HumanReadableSummaryWithoutJson)

@@ -21,9 +21,9 @@ namespace ompl_pushr
     MultiRobotSolution PrioritizedSearch::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
         const auto begin = std::chrono::steady_clock::now();
-        detail::PlanningContext context(problem_, parameters_, "PrioritizedSearch");
+        const detail::GroupingPolicy grouping{1, false, false};
         MultiRobotSolution solution =
-            detail::runGroupedSearch(context, context.planningGroups(1, false), false, ptc, reason_);
+            detail::searchGroups(problem_, parameters_, "PrioritizedSearch", grouping, ptc, reason_);
         solution.runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         return solution;
     }

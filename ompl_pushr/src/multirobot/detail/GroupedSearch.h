@@ -17,6 +17,22 @@ namespace ompl_pushr::detail
     MultiRobotSolution runGroupedSearch(PlanningContext &context, std::vector<std::vector<int>> groups,
                                         bool mergeOnFailure, const ompl::base::PlannerTerminationCondition &ptc,
                                         InfeasibilityReason &reason);
+
+    /** \brief How the robots are split into groups for runGroupedSearch. */
+    struct GroupingPolicy
+    {
+        unsigned int batchSize{0};  ///< 0 = one joint group
+        bool startsFirst{true};     ///< a robot whose start lies on another's goal goes first
+        bool mergeOnFailure{false};
+    };
+
+    /** \brief Builds the planning context and runs runGroupedSearch. The swept checks count a
+        near-touch within sweepTolerance as contact, so a robot that starts or must pass closer than
+        that to an obstacle looks cut off; that is no proof, so an Unreachable result is retried once
+        with a twenty times finer tolerance before it is reported. */
+    MultiRobotSolution searchGroups(const MultiRobotProblem &problem, const CLCBSParameters &parameters,
+                                    const char *who, const GroupingPolicy &grouping,
+                                    const ompl::base::PlannerTerminationCondition &ptc, InfeasibilityReason &reason);
 }  // namespace ompl_pushr::detail
 
 #endif
