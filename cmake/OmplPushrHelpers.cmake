@@ -19,12 +19,14 @@ function(ompl_pushr_add_library name)
 endfunction()
 
 # ompl_pushr_add_test(NAME SOURCES ... DEPENDS ... [LABELS ...])
-#   A GoogleTest executable registered test by test with CTest (working directory: the repo root,
-#   so tests can read data/ and ../shared/).
+#   A GoogleTest executable registered test by test with CTest. Tests find the repository's data through
+#   OMPL_PUSHR_SOURCE_DIR (tests/support/TestData.h), never through the working directory, which is the
+#   build folder so that a relative path into the source tree fails loudly.
 function(ompl_pushr_add_test name)
     cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPENDS;LABELS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
     target_compile_definitions(${name} PRIVATE
         OMPL_PUSHR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         OMPL_PUSHR_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -32,7 +34,7 @@ function(ompl_pushr_add_test name)
         set(ARG_TIMEOUT 300)
     endif()
     gtest_discover_tests(${name}
-        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+        WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
         PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
         DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -40,7 +40,7 @@ namespace
 {
     struct Options
     {
-        std::string scenario{"data/scenarios/ex1.yaml"};
+        std::string scenario{OMPL_PUSHR_DATA_DIR "/scenarios/ex1.yaml"};
         std::size_t block{0};
         double time{10.0};
         unsigned int iterations{3000};

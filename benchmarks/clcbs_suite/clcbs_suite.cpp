@@ -456,11 +456,12 @@ int main(int argc, char **argv)
     Settings settings;
     po::options_description options(
         "usage: clcbs_suite [FOLDER] [options]\n\n"
-        "Runs `pushr clcbs --json` on every *.yaml below FOLDER (default: the shared CL-CBS benchmark), one "
+        "Runs `pushr clcbs --json` on every *.yaml below FOLDER (default: the bundled CL-CBS benchmark, "
+        "benchmarks/data/clcbs), one "
         "process per instance, and summarises per map size x agent count x empty/obstacle");
     options.add_options()("help,h", "show this help")(
         "folder",
-        po::value<std::string>(&settings.folder)->default_value(OMPL_PUSHR_SOURCE_DIR "/../shared/benchmarks/clcbs"),
+        po::value<std::string>(&settings.folder)->default_value(OMPL_PUSHR_SOURCE_DIR "/benchmarks/data/clcbs"),
         "instance folder, searched recursively")(
         "time-limit", po::value<double>(&settings.timeLimit)->default_value(60.0), "seconds per instance")(
         "jobs,j", po::value<unsigned>(&settings.jobs)->default_value(1), "instances run in parallel")(

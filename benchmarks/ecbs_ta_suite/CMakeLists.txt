@@ -1,4 +1,4 @@
-# ECBS-TA over the libMultiRobotPlanning-style instances (../shared/benchmarks/ecbs_ta/).
+# ECBS-TA over the libMultiRobotPlanning-style instances (bundled in benchmarks/data/ecbs_ta/).
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 add_executable(ecbs_ta_suite ecbs_ta_suite.cpp)
 target_link_libraries(ecbs_ta_suite PRIVATE ompl_pushr::assignment ompl_pushr::io Boost::program_options Threads::Threads)

@@ -170,7 +170,7 @@ int main(int argc, char **argv)
     bool goalWaitsFree = false;
     po::options_description options("ecbs_ta_suite [FOLDER] [options]");
     options.add_options()("help,h", "this help")(
-        "folder", po::value(&folder)->default_value(OMPL_PUSHR_SOURCE_DIR "/../shared/benchmarks/ecbs_ta"),
+        "folder", po::value(&folder)->default_value(OMPL_PUSHR_SOURCE_DIR "/benchmarks/data/ecbs_ta"),
         "folder of ECBS-TA instances (*.yaml)")("w", po::value(&w)->default_value(1.3), "suboptimality bound")(
         "time-limit", po::value(&timeLimit)->default_value(30.0), "seconds per instance")(
         "jobs,j", po::value(&jobs)->default_value(1), "instances solved in parallel")(

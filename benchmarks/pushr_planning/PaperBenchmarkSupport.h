@@ -14,7 +14,7 @@
 namespace ompl_pushr::benchmark
 {
     /** The paper's eight scenarios as file stem and the paper's name, in the order of its tables (the
-        inferred correspondence of pushr-code.md §2.3 / data/scenarios/README.md). */
+        inferred correspondence of docs/original-pushr.md §2.3 / data/scenarios/README.md). */
     inline const std::vector<std::pair<std::string, std::string>> kPaperScenarios = {
         {"ex1", "S2.a"}, {"ex4", "S2.b"}, {"ex2", "S3.a"}, {"ex5", "S3.b"},
         {"ex9", "S3.c"}, {"ex3", "S4.a"}, {"ex6", "S4.b"}, {"ex8", "S4.c"}};

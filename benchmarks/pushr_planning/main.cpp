@@ -25,7 +25,7 @@ namespace
 {
     struct Options
     {
-        std::string scenarioDir{OMPL_PUSHR_SHARED_SCENARIO_DIR};
+        std::string scenarioDir{OMPL_PUSHR_SCENARIO_DIR};
         unsigned repetitions{3};
         unsigned ex3Repetitions{10};
         bool verbose{false};

@@ -1,7 +1,7 @@
 /* The paper's simulated evaluation (Tables I-III) for PuSHR, reproduced: each of the eight scenarios is
    planned once and its plan run in --trials simulated trials with every robot's start perturbed
    uniformly within --perturb metres. Prints success rate, makespan and minimum distance (mean ± std
-   over the successful trials) beside the paper's PuSHR row (../shared/reference/paper-tables.csv).
+   over the successful trials) beside the paper's PuSHR row (data/paper/paper-tables.csv).
    Same as `pushr simulate SCENARIO --trials N` per scenario. Progress on stderr.
 
    Usage: pushr_trials_table [--scenarios DIR] [--paper CSV] [--trials N] [--seed S] [--jobs J] [--perturb R] */
@@ -28,7 +28,7 @@ namespace
 {
     struct Options
     {
-        std::string scenarioDir{OMPL_PUSHR_SHARED_SCENARIO_DIR};
+        std::string scenarioDir{OMPL_PUSHR_SCENARIO_DIR};
         std::string paperTables{OMPL_PUSHR_PAPER_TABLES};
         MonteCarloOptions trials;
     };

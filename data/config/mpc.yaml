@@ -1,5 +1,5 @@
 # TrackingMPC parameters (ompl_pushr/control/MPCParameters.h): the paper's values (PuSHR, Sec. IV-D/F, V)
-# and the original code's where the paper is silent (shared/reference/pushr-code.md §5). Every key is
+# and the original code's where the paper is silent (docs/original-pushr.md §5). Every key is
 # optional; this file spells out the defaults. Load with ompl_pushr::loadMPCParameters().
 
 # Car

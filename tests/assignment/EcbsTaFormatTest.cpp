@@ -10,12 +10,13 @@
 #include "ompl_pushr/assignment/ECBSTA.h"
 #include "ompl_pushr/io/EcbsTaFormat.h"
 #include "ompl_pushr/io/InputError.h"
+#include "support/TestData.h"
 
 using namespace ompl_pushr;
 
 namespace
 {
-    const std::string kInstances = "../shared/benchmarks/ecbs_ta/";
+    const std::string kInstances = ompl_pushr::test::ecbsTaInstanceDir();
 
     const char *kSmall = R"(map:
   dimensions: [4, 3]

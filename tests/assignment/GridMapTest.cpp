@@ -9,7 +9,7 @@ using namespace ompl_pushr;
 
 TEST(GridMap, CoversTheWorkspaceLikeTheOriginal)
 {
-    // 4 x 6 m at scale 2: floor(4 * 2) + 1 = 9 columns, floor(6 * 2) + 1 = 13 rows (pushr-code.md §4).
+    // 4 x 6 m at scale 2: floor(4 * 2) + 1 = 9 columns, floor(6 * 2) + 1 = 13 rows (docs/original-pushr.md §4).
     const GridMap grid = GridMap::covering({0.0, 0.0, 4.0, 6.0}, 0.5);
     EXPECT_EQ(grid.width(), 9);
     EXPECT_EQ(grid.height(), 13);

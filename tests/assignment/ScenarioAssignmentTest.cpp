@@ -11,14 +11,15 @@
 #include "ompl_pushr/assignment/AssignmentRanking.h"
 #include "ompl_pushr/assignment/ScenarioAssignment.h"
 #include "ompl_pushr/io/ScenarioLoader.h"
+#include "support/TestData.h"
 
 using namespace ompl_pushr;
 
 namespace
 {
-    const std::string kScenarios = "../shared/scenarios/pushr/";
+    const std::string kScenarios = ompl_pushr::test::sourceDir() + "/data/scenarios/";
 
-    /** The optimal first-round assignments of pushr-code.md §4 (robot -> block, 0-based, -1 idle) and
+    /** The optimal first-round assignments of docs/original-pushr.md §4 (robot -> block, 0-based, -1 idle) and
         their Manhattan costs. */
     struct Expected
     {
@@ -80,7 +81,7 @@ TEST_P(ScenarioAssignmentTest, FirstRoundIsTheOptimalAssignmentOfPushrCodeSectio
         EXPECT_DOUBLE_EQ(first.assignmentCost, expected.cost);
         EXPECT_DOUBLE_EQ(manhattanCost(scenario, first), expected.cost);
         // ex9 has four and ex6 two optimal first rounds; ties go to the one nearest robot k -> block k,
-        // which for both is the one pushr-code.md lists.
+        // which for both is the one docs/original-pushr.md lists.
         EXPECT_EQ(first.taskOfRobot, expected.taskOfRobot);
         EXPECT_GE(first.cost, first.assignmentCost);
         EXPECT_LE(first.cost, w * first.lowerBound + 1e-9);
@@ -94,7 +95,7 @@ INSTANTIATE_TEST_SUITE_P(PushrScenarios, ScenarioAssignmentTest,
 
 TEST(ScenarioAssignment, TiedOptimaOfEx9AndEx6AllCostTheSame)
 {
-    // The alternatives pushr-code.md §4 counts: 4 optimal first rounds in ex9, 2 in ex6.
+    // The alternatives docs/original-pushr.md §4 counts: 4 optimal first rounds in ex9, 2 in ex6.
     for (const auto &[name, ties] : std::map<std::string, std::size_t>{{"ex9", 4}, {"ex6", 2}})
     {
         const Scenario scenario = loadScenario(kScenarios + name + ".yaml");
@@ -143,7 +144,7 @@ TEST(ScenarioAssignment, FewerRobotsThanBlocksAssignsInRoundsFromTheGoalCells)
     const ScenarioAssignment result = assign(scenario, 1.3);
     ASSERT_EQ(result.status, PlanningStatus::Solved) << result.message;
     ASSERT_EQ(result.rounds.size(), 2u);
-    // Round 2 starts at the round-1 goal cells (0, 12), (6, 0), (0, 0) (pushr-code.md §4).
+    // Round 2 starts at the round-1 goal cells (0, 12), (6, 0), (0, 0) (docs/original-pushr.md §4).
     EXPECT_EQ(result.rounds[1].startCells, (std::vector<GridCell>{{0, 12}, {6, 0}, {0, 0}}));
     EXPECT_EQ(result.rounds[1].taskOfRobot, (std::vector<int>{3, -1, -1}));
     EXPECT_DOUBLE_EQ(result.rounds[1].assignmentCost, 20.0);

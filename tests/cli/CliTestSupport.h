@@ -18,6 +18,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/TestData.h"
+
 namespace ompl_pushr::test
 {
     namespace fs = std::filesystem;
@@ -44,12 +46,6 @@ namespace ompl_pushr::test
     inline std::size_t lineCount(const std::string &text)
     {
         return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-    }
-
-    /** The shared, unmodified PuSHR scenario files (tests run from the repo root). */
-    inline std::string sharedScenario(const std::string &stem)
-    {
-        return OMPL_PUSHR_SOURCE_DIR "/../shared/scenarios/pushr/" + stem + ".yaml";
     }
 
     /** One argument for /bin/sh, taken literally whatever characters it holds. */

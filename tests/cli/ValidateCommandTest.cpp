@@ -15,7 +15,7 @@ namespace
 
 TEST_F(ValidateCommand, GoodFormatAFilePrintsSummaryAndExitsZero)
 {
-    const CommandRun result = run({"validate", sharedScenario("ex3")});
+    const CommandRun result = run({"validate", scenarioFile("ex3")});
     EXPECT_EQ(result.exitCode, 0) << result.err;
     EXPECT_EQ(result.err, "");
     EXPECT_NE(result.out.find("scenario    ex3"), std::string::npos) << result.out;
@@ -32,7 +32,7 @@ TEST_F(ValidateCommand, GoodFormatAFilePrintsSummaryAndExitsZero)
 
 TEST_F(ValidateCommand, FormatBFileShowsNoAssignmentAndTheWarning)
 {
-    const CommandRun result = run({"validate", sharedScenario("ex9")});
+    const CommandRun result = run({"validate", scenarioFile("ex9")});
     EXPECT_EQ(result.exitCode, 0) << result.err;
     EXPECT_NE(result.out.find("none (ECBS-TA will assign)"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("warnings    1\n  car4: ignored: num_agent is 3"), std::string::npos) << result.out;
@@ -41,7 +41,7 @@ TEST_F(ValidateCommand, FormatBFileShowsNoAssignmentAndTheWarning)
 
 TEST_F(ValidateCommand, JsonIsOneParsableObject)
 {
-    const CommandRun result = run({"validate", sharedScenario("ex6"), "--json"});
+    const CommandRun result = run({"validate", scenarioFile("ex6"), "--json"});
     EXPECT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);  // throws (fails) on anything else
     EXPECT_EQ(json["command"], "validate");
@@ -57,7 +57,7 @@ TEST_F(ValidateCommand, JsonIsOneParsableObject)
 
 TEST_F(ValidateCommand, BadFileNamesFileKeyAndValueAndExitsOne)
 {
-    std::string text = std::string(readFile(sharedScenario("ex1")));
+    std::string text = std::string(readFile(scenarioFile("ex1")));
     text.replace(text.find("[3, 4, 1.5708]"), 14, "[3, 4, nan]");
     const std::string path = write("nan.yaml", text);
     const CommandRun result = run({"validate", path});
@@ -69,7 +69,7 @@ TEST_F(ValidateCommand, BadFileNamesFileKeyAndValueAndExitsOne)
 
 TEST_F(ValidateCommand, SyntaxErrorIsAtMostThreeLines)
 {
-    std::string text = readFile(sharedScenario("ex6"));
+    std::string text = readFile(scenarioFile("ex6"));
     text.erase(text.rfind(']'));  // unclosed task4
     const CommandRun result = run({"validate", write("unclosed.yaml", text)});
     EXPECT_EQ(result.exitCode, 1);
@@ -102,7 +102,7 @@ TEST_F(ValidateCommand, MissingFileExitsOne)
 TEST_F(ValidateCommand, UsageErrorsExitTwo)
 {
     EXPECT_EQ(run({"validate"}).exitCode, 2);
-    const CommandRun unknown = run({"validate", sharedScenario("ex1"), "--frobnicate"});
+    const CommandRun unknown = run({"validate", scenarioFile("ex1"), "--frobnicate"});
     EXPECT_EQ(unknown.exitCode, 2);
     EXPECT_NE(unknown.err.find("frobnicate"), std::string::npos) << unknown.err;
 }

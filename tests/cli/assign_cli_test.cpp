@@ -14,7 +14,7 @@ using namespace ompl_pushr::test;
 
 namespace
 {
-    const std::string kInstances = OMPL_PUSHR_SOURCE_DIR "/../shared/benchmarks/ecbs_ta/";
+    const std::string kInstances = ompl_pushr::test::ecbsTaInstanceDir();
 
     class AssignCommand : public PushrCommandTest
     {
@@ -25,13 +25,13 @@ namespace
 
 TEST_F(AssignCommand, PrintsTheOptimalAssignmentOfAScenarioAsJson)
 {
-    const CommandRun result = run({sharedScenario("ex6"), "--json"});
+    const CommandRun result = run({scenarioFile("ex6"), "--json"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = result.json();
     EXPECT_EQ(json["status"], "solved");
     EXPECT_EQ(json["input_format"], "pushr");
     ASSERT_EQ(json["assignment"].size(), 4u);
-    // pushr-code.md §4: car1 -> task3, car2 -> task1, car3 -> task4, car4 -> task2 (0-based below).
+    // docs/original-pushr.md §4: car1 -> task3, car2 -> task1, car3 -> task4, car4 -> task2 (0-based below).
     const std::vector<std::vector<int>> expected{{2}, {0}, {3}, {1}};
     for (std::size_t i = 0; i < 4; ++i)
     {
@@ -47,7 +47,7 @@ TEST_F(AssignCommand, PrintsTheOptimalAssignmentOfAScenarioAsJson)
 
 TEST_F(AssignCommand, AssignsInRoundsWhenBlocksOutnumberRobots)
 {
-    const CommandRun result = run({sharedScenario("ex9"), "--json", "--w", "1.0"});
+    const CommandRun result = run({scenarioFile("ex9"), "--json", "--w", "1.0"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = result.json();
     EXPECT_EQ(json["rounds"].size(), 2u);
@@ -59,7 +59,7 @@ TEST_F(AssignCommand, AssignsInRoundsWhenBlocksOutnumberRobots)
 
 TEST_F(AssignCommand, PrintsATextReportWithPathsAndRanking)
 {
-    const CommandRun result = run({sharedScenario("ex8"), "--rank"});
+    const CommandRun result = run({scenarioFile("ex8"), "--rank"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_NE(result.out.find("car1 -> idle"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("car3 -> task1"), std::string::npos) << result.out;
@@ -98,8 +98,8 @@ TEST_F(AssignCommand, BadInputIsOneLineAndExitCodeOne)
     EXPECT_NE(result.err.find("agents[0].start"), std::string::npos) << result.err;
     EXPECT_EQ(lineCount(result.err), 1u) << result.err;
     EXPECT_EQ(run({(directory_ / "missing.yaml").string()}).exitCode, 1);
-    EXPECT_EQ(run({sharedScenario("ex1"), "--w", "0.5"}).exitCode, 2);
-    EXPECT_EQ(run({sharedScenario("ex1"), "--output", "x.yaml"}).exitCode, 2);
+    EXPECT_EQ(run({scenarioFile("ex1"), "--w", "0.5"}).exitCode, 2);
+    EXPECT_EQ(run({scenarioFile("ex1"), "--output", "x.yaml"}).exitCode, 2);
 }
 
 TEST_F(AssignCommand, UnsolvableInstanceExitsThreeWithItsStatus)

@@ -14,7 +14,7 @@ using namespace ompl_pushr::test;
 
 namespace
 {
-    const std::string kBenchmarkDir = OMPL_PUSHR_SOURCE_DIR "/../shared/benchmarks/clcbs";
+    const std::string kBenchmarkDir = ompl_pushr::test::clcbsInstanceDir();
     const std::string kEmpty5 = kBenchmarkDir + "/map50by50/agents5/empty/map_50by50_obst0_agents5_ex0.yaml";
     const std::string kObstacle5 = kBenchmarkDir + "/map50by50/agents5/obstacle/map_50by50_obst25_agents5_ex1.yaml";
     const std::string kLargest = kBenchmarkDir + "/map300by300/agents100/empty/map_300by300_obst0_agents100_ex0.yaml";

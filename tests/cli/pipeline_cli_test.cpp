@@ -20,7 +20,7 @@ TEST_F(PipelineCommands, PlanWritesAValidPlanFileAndSvg)
 {
     const fs::path plan = directory_ / "plan.json";
     const fs::path svg = directory_ / "plan.svg";
-    const CommandRun result = run({"plan", sharedScenario("ex1"), "-o", plan.string(), "--svg", svg.string()});
+    const CommandRun result = run({"plan", scenarioFile("ex1"), "-o", plan.string(), "--svg", svg.string()});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_NE(result.out.find("makespan"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("car1"), std::string::npos) << result.out;
@@ -45,7 +45,7 @@ TEST_F(PipelineCommands, PlanWritesAValidPlanFileAndSvg)
 TEST_F(PipelineCommands, PlanJsonHasTheDocumentedKeys)
 {
     const fs::path plan = directory_ / "plan.json";
-    const CommandRun result = run({"plan", sharedScenario("ex8"), "-o", plan.string(), "--json"});
+    const CommandRun result = run({"plan", scenarioFile("ex8"), "-o", plan.string(), "--json"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);  // one object, nothing else
     for (const char *key : {"status", "planning_time_s", "makespan_s", "assignment"})
@@ -64,7 +64,7 @@ TEST_F(PipelineCommands, GivenAssignmentFollowsTheFile)
 {
     const fs::path plan = directory_ / "plan.json";
     const CommandRun result =
-        run({"plan", sharedScenario("ex3"), "-o", plan.string(), "--assignment", "given", "--json"});
+        run({"plan", scenarioFile("ex3"), "-o", plan.string(), "--assignment", "given", "--json"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);
     EXPECT_EQ(json["assignment"]["source"], "given");
@@ -92,7 +92,7 @@ TEST_F(PipelineCommands, BadScenarioExitsOneAndLeavesNoFile)
 TEST_F(PipelineCommands, UnwritableOutputIsAnInputError)
 {
     const CommandRun result =
-        run({"plan", sharedScenario("ex1"), "-o", (directory_ / "no/such/dir/plan.json").string()});
+        run({"plan", scenarioFile("ex1"), "-o", (directory_ / "no/such/dir/plan.json").string()});
     EXPECT_EQ(result.exitCode, 1) << result.err;
     EXPECT_NE(result.err.find("cannot be written"), std::string::npos) << result.err;
 }
@@ -100,17 +100,17 @@ TEST_F(PipelineCommands, UnwritableOutputIsAnInputError)
 TEST_F(PipelineCommands, BadOptionValuesAreUsageErrors)
 {
     const fs::path plan = directory_ / "plan.json";
-    EXPECT_EQ(run({"plan", sharedScenario("ex1"), "-o", plan.string(), "--assignment", "best"}).exitCode, 2);
-    EXPECT_EQ(run({"plan", sharedScenario("ex1"), "-o", plan.string(), "--time-limit", "-1"}).exitCode, 2);
-    EXPECT_EQ(run({"plan", sharedScenario("ex1")}).exitCode, 2);  // -o is required
-    EXPECT_EQ(run({"simulate", sharedScenario("ex1"), "--trials", "0"}).exitCode, 2);
+    EXPECT_EQ(run({"plan", scenarioFile("ex1"), "-o", plan.string(), "--assignment", "best"}).exitCode, 2);
+    EXPECT_EQ(run({"plan", scenarioFile("ex1"), "-o", plan.string(), "--time-limit", "-1"}).exitCode, 2);
+    EXPECT_EQ(run({"plan", scenarioFile("ex1")}).exitCode, 2);  // -o is required
+    EXPECT_EQ(run({"simulate", scenarioFile("ex1"), "--trials", "0"}).exitCode, 2);
     EXPECT_FALSE(fs::exists(plan));
 }
 
 TEST_F(PipelineCommands, PlanningFailureExitsThreeAndLeavesNoFile)
 {
     // A wall across the workspace between the robots and the blocks: no approach exists.
-    std::string text = readFile(sharedScenario("ex1"));
+    std::string text = readFile(scenarioFile("ex1"));
     text += "\nobstacles: [{box: [2.0, 1.5, 0.0, 5.0, 0.1]}]\n";
     const fs::path walled = directory_ / "walled.yaml";
     std::ofstream(walled) << text;
@@ -130,7 +130,7 @@ TEST_F(PipelineCommands, TimeoutExitsThreeWithJsonStatus)
 {
     const fs::path plan = directory_ / "plan.json";
     const CommandRun result =
-        run({"plan", sharedScenario("ex3"), "-o", plan.string(), "--time-limit", "1e-9", "--json"});
+        run({"plan", scenarioFile("ex3"), "-o", plan.string(), "--time-limit", "1e-9", "--json"});
     EXPECT_EQ(result.exitCode, 3) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);
     EXPECT_EQ(json["status"], "timeout");
@@ -140,7 +140,7 @@ TEST_F(PipelineCommands, TimeoutExitsThreeWithJsonStatus)
 TEST_F(PipelineCommands, SimulateReportsThePapersMetrics)
 {
     const fs::path svg = directory_ / "run.svg";
-    const CommandRun result = run({"simulate", sharedScenario("ex4"), "--trials", "3", "--jobs", "2", "--seed", "5",
+    const CommandRun result = run({"simulate", scenarioFile("ex4"), "--trials", "3", "--jobs", "2", "--seed", "5",
                                    "--svg", svg.string(), "--json"});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);

@@ -11,13 +11,14 @@
 
 #include "ompl_pushr/io/ClcbsInstanceFormat.h"
 #include "ompl_pushr/io/InputError.h"
+#include "support/TestData.h"
 
 using namespace ompl_pushr;
 namespace fs = std::filesystem;
 
 namespace
 {
-    const std::string kBenchmarkDir = "../shared/benchmarks/clcbs";
+    const std::string kBenchmarkDir = ompl_pushr::test::clcbsInstanceDir();
     const std::string kSmallInstance = kBenchmarkDir + "/map50by50/agents5/obstacle/map_50by50_obst25_agents5_ex0.yaml";
 
     class ClcbsInstanceFormatTest : public ::testing::Test

@@ -10,6 +10,7 @@
 #include "ompl_pushr/multirobot/MultiRobotProblem.h"
 #include "ompl_pushr/plan/PlanValidator.h"
 #include "ompl_pushr/validity/Collision2D.h"
+#include "support/TestData.h"
 
 /* Problems shared by the multi-robot tests, and checks of returned plans that do not rely on the
    planners' own geometry. */
@@ -58,8 +59,7 @@ namespace ompl_pushr::test
         axle kept in the map; the files' clockwise yaw becomes counter-clockwise. */
     inline MultiRobotProblem clcbsBenchmark(const std::string &relativePath)
     {
-        const YAML::Node root =
-            YAML::LoadFile(std::string(OMPL_PUSHR_SOURCE_DIR) + "/../shared/benchmarks/clcbs/" + relativePath);
+        const YAML::Node root = YAML::LoadFile(ompl_pushr::test::clcbsInstanceDir() + "/" + relativePath);
         MultiRobotProblem problem;
         problem.environment.bounds = {0.0, 0.0, root["map"]["dimensions"][0].as<double>(),
                                       root["map"]["dimensions"][1].as<double>()};

@@ -18,6 +18,7 @@
 #include "ompl_pushr/pipeline/MonteCarloTrials.h"
 #include "ompl_pushr/pipeline/PushrPlanner.h"
 #include "ompl_pushr/validity/Collision2D.h"
+#include "support/TestData.h"
 
 using namespace ompl_pushr;
 
@@ -27,7 +28,7 @@ namespace
 
     std::string scenarioPath(const std::string &stem)
     {
-        return std::string(OMPL_PUSHR_SOURCE_DIR) + "/../shared/scenarios/pushr/" + stem + ".yaml";
+        return ompl_pushr::test::scenarioFile(stem);
     }
 
     /** Every scenario is loaded and planned once for the whole suite (planning is the expensive part). */

@@ -1,4 +1,4 @@
-// The eight PuSHR evaluation files load with exactly the numbers they contain (pushr-code.md §2.1),
+// The eight PuSHR evaluation files load with exactly the numbers they contain (docs/original-pushr.md §2.1),
 // in both formats, plus the loader's own behaviour on valid input: yaw wrapping, warnings, extensions.
 #include <cmath>
 #include <fstream>
@@ -14,11 +14,10 @@
 #include "ompl_pushr/io/ScenarioSummary.h"
 
 using namespace ompl_pushr;
-using ompl_pushr::test::bundledScenario;
 using ompl_pushr::test::kFormatA;
 using ompl_pushr::test::kFormatB;
 using ompl_pushr::test::replaced;
-using ompl_pushr::test::sharedScenario;
+using ompl_pushr::test::scenarioFile;
 
 namespace
 {
@@ -44,7 +43,7 @@ namespace
     const auto A = ScenarioFormat::PerCarWaypoints;
     const auto B = ScenarioFormat::CarsAndTasks;
 
-    // Transcribed from the files by hand (pushr-code.md §2.1).
+    // Transcribed from the files by hand (docs/original-pushr.md §2.1).
     const std::vector<ExpectedScenario> kExpected = {
         {"ex1", A, 2, {0, 0, 0}, {{0, 0, kUp}, {4, 0, kUp}}, {{{1, 4, kUp}, {4, 6, 0}}, {{3, 4, kUp}, {0, 6, kWest}}}},
         {"ex2",
@@ -165,12 +164,12 @@ protected:
     void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
 };
 
-TEST_P(ScenarioFiles, SharedFileLoadsWithItsExactNumbers)
+TEST_P(ScenarioFiles, BundledFileLoadsWithItsExactNumbers)
 {
     std::vector<std::string> warnings;
-    const Scenario scenario = loadScenario(sharedScenario(GetParam().stem), &warnings);
+    const Scenario scenario = loadScenario(scenarioFile(GetParam().stem), &warnings);
     expectScenario(scenario, GetParam());
-    EXPECT_EQ(scenario.sourcePath, sharedScenario(GetParam().stem));
+    EXPECT_EQ(scenario.sourcePath, scenarioFile(GetParam().stem));
     if (GetParam().stem == "ex9")
     {
         ASSERT_EQ(warnings.size(), 1u);
@@ -180,20 +179,16 @@ TEST_P(ScenarioFiles, SharedFileLoadsWithItsExactNumbers)
         EXPECT_TRUE(warnings.empty()) << warnings.front();
 }
 
-TEST_P(ScenarioFiles, BundledCopyHoldsTheSameDataBelowItsHeader)
+TEST_P(ScenarioFiles, BundledFileNamesItsPaperScenarioAndOrigin)
 {
-    const std::string bundled = readFile(bundledScenario(GetParam().stem));
-    const std::string shared = readFile(sharedScenario(GetParam().stem));
-    ASSERT_FALSE(shared.empty());
-    ASSERT_GT(bundled.size(), shared.size());
-    EXPECT_EQ(bundled.substr(bundled.size() - shared.size()), shared);
-    EXPECT_EQ(bundled.rfind("# PuSHR scenario S", 0), 0u) << "header comment missing";
-    expectScenario(loadScenario(bundledScenario(GetParam().stem)), GetParam());
+    const std::string text = readFile(scenarioFile(GetParam().stem));
+    EXPECT_EQ(text.rfind("# PuSHR scenario S", 0), 0u) << "header comment missing";
+    EXPECT_NE(text.find("mushr_pixelart_mpc"), std::string::npos) << "origin missing from the header";
 }
 
 TEST_P(ScenarioFiles, YawsLieInOmplsHalfOpenInterval)
 {
-    const Scenario scenario = loadScenario(sharedScenario(GetParam().stem));
+    const Scenario scenario = loadScenario(scenarioFile(GetParam().stem));
     for (const auto &robot : scenario.robots)
     {
         EXPECT_GE(robot.start.yaw, -M_PI);
@@ -212,7 +207,7 @@ INSTANTIATE_TEST_SUITE_P(PushrEvaluation, ScenarioFiles, ::testing::ValuesIn(kEx
 
 TEST(ScenarioLoader, DefaultScenarioIsS4a)
 {
-    const std::string text = readFile(bundledScenario("ex3"));
+    const std::string text = readFile(scenarioFile("ex3"));
     EXPECT_NE(text.find("S4.a"), std::string::npos);
     EXPECT_NE(text.find("default"), std::string::npos);
 }
@@ -326,7 +321,7 @@ TEST(ScenarioLoader, ReadsBlockSizeAndObstacles)
 
 TEST(ScenarioJson, CarriesEveryField)
 {
-    const Scenario a = loadScenario(sharedScenario("ex2"));
+    const Scenario a = loadScenario(scenarioFile("ex2"));
     const nlohmann::json json = toJson(a);
     EXPECT_EQ(json["name"], "ex2");
     EXPECT_EQ(json["format"], "A");
@@ -347,12 +342,12 @@ TEST(ScenarioJson, CarriesEveryField)
 
 TEST(ScenarioSummary, ShowsAssignmentOrItsAbsence)
 {
-    const std::string a = formatScenarioSummary(loadScenario(sharedScenario("ex3")));
+    const std::string a = formatScenarioSummary(loadScenario(scenarioFile("ex3")));
     EXPECT_NE(a.find("format      A (per-car waypoints)"), std::string::npos) << a;
     EXPECT_NE(a.find("car4    -> block4"), std::string::npos) << a;
     EXPECT_NE(a.find("block2  ( 3.500,  3.000,  1.571) -> ( 0.000,  6.000,  3.142)"), std::string::npos) << a;
 
-    const std::string b = formatScenarioSummary(loadScenario(sharedScenario("ex9")), {"car4: ignored"});
+    const std::string b = formatScenarioSummary(loadScenario(scenarioFile("ex9")), {"car4: ignored"});
     EXPECT_NE(b.find("none (ECBS-TA will assign); 4 blocks for 3 robots need at least 2 rounds"), std::string::npos)
         << b;
     EXPECT_NE(b.find("warnings    1\n  car4: ignored\n"), std::string::npos) << b;

@@ -111,7 +111,7 @@ TEST(ScenarioFuzz, EveryTruncationIsAScenarioOrAnInputError)
     Outcome outcome;
     for (const char *stem : kStems)
     {
-        const std::string text = readFile(test::sharedScenario(stem));
+        const std::string text = readFile(test::scenarioFile(stem));
         ASSERT_FALSE(text.empty());
         for (std::size_t length = 0; length <= text.size(); ++length)
             feed(text.substr(0, length), outcome);
@@ -129,7 +129,7 @@ TEST(ScenarioFuzz, RandomMutationsAreScenariosOrInputErrors)
     Outcome outcome;
     for (const char *stem : kStems)
     {
-        const std::string original = readFile(test::sharedScenario(stem));
+        const std::string original = readFile(test::scenarioFile(stem));
         for (int trial = 0; trial < 1500; ++trial)
         {
             std::string text = original;

@@ -5,19 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include "support/TestData.h"
+
 namespace ompl_pushr::test
 {
-    /** The shared, unmodified PuSHR scenario files (tests run from the repo root). */
-    inline std::string sharedScenario(const std::string &stem)
-    {
-        return std::string(OMPL_PUSHR_SOURCE_DIR) + "/../shared/scenarios/pushr/" + stem + ".yaml";
-    }
-
-    inline std::string bundledScenario(const std::string &stem)
-    {
-        return std::string(OMPL_PUSHR_SOURCE_DIR) + "/data/scenarios/" + stem + ".yaml";
-    }
-
     /** A small valid format A scenario that the error tests mutate one key at a time. */
     inline const std::string kFormatA = R"(num_agent: 2
 num_waypoint: 2

@@ -23,7 +23,7 @@ namespace
     };
 
     // ex1.yaml block 0: (1, 4, 1.5708) -> (4, 6, 0); the car's rear axle sits 0.45 m behind the block
-    // (pushr-code.md §2.2: car goals (1.0, 3.55) and (3.55, 6.0)). The other block is at (3, 4).
+    // (docs/original-pushr.md §2.2: car goals (1.0, 3.55) and (3.55, 6.0)). The other block is at (3, 4).
     constexpr Row kCarStart{1.0, 3.55, 1.5708};
     constexpr Row kCarGoal{3.55, 6.0, 0.0};
     constexpr double kGoalThreshold = 0.02;
@@ -147,10 +147,11 @@ TEST(SingleRobotPushExample, PushesTheBlockToItsGoalAlongAValidForwardPath)
 {
     const fs::path csv = outputDirectory() / "seed5.csv";
     fs::remove(csv);
-    ASSERT_EQ(
-        runExample("--scenario data/scenarios/ex1.yaml --seed 5 --iterations 1500 --time 120 --output " + csv.string(),
-                   outputDirectory() / "seed5.log"),
-        0)
+    ASSERT_EQ(runExample("--scenario " OMPL_PUSHR_SOURCE_DIR
+                         "/data/scenarios/ex1.yaml --seed 5 --iterations 1500 --time 120 --output " +
+                             csv.string(),
+                         outputDirectory() / "seed5.log"),
+              0)
         << readAll(outputDirectory() / "seed5.log");
     ASSERT_TRUE(fs::exists(csv));
     const std::vector<Row> rows = readCsv(csv);
@@ -183,7 +184,8 @@ TEST(SingleRobotPushExample, PushesTheBlockToItsGoalAlongAValidForwardPath)
 TEST(SingleRobotPushExample, SameSeedGivesTheSameCsv)
 {
     const fs::path first = outputDirectory() / "repeat1.csv", second = outputDirectory() / "repeat2.csv";
-    const std::string arguments = "--scenario data/scenarios/ex1.yaml --seed 11 --iterations 800 --time 120 --output ";
+    const std::string arguments =
+        "--scenario " OMPL_PUSHR_SOURCE_DIR "/data/scenarios/ex1.yaml --seed 11 --iterations 800 --time 120 --output ";
     ASSERT_EQ(runExample(arguments + first.string(), outputDirectory() / "repeat1.log"), 0);
     ASSERT_EQ(runExample(arguments + second.string(), outputDirectory() / "repeat2.log"), 0);
     EXPECT_FALSE(readAll(first).empty());
@@ -195,9 +197,9 @@ TEST(SingleRobotPushExample, BadArgumentsFailWithoutOutput)
     const fs::path csv = outputDirectory() / "bad.csv";
     fs::remove(csv);
     EXPECT_NE(runExample("--seed nope --output " + csv.string(), outputDirectory() / "bad1.log"), 0);
-    EXPECT_NE(
-        runExample("--scenario data/scenarios/missing.yaml --output " + csv.string(), outputDirectory() / "bad2.log"),
-        0);
+    EXPECT_NE(runExample("--scenario " OMPL_PUSHR_SOURCE_DIR "/data/scenarios/missing.yaml --output " + csv.string(),
+                         outputDirectory() / "bad2.log"),
+              0);
     EXPECT_NE(runExample("--block 7 --output " + csv.string(), outputDirectory() / "bad3.log"), 0);
     EXPECT_FALSE(fs::exists(csv));
     EXPECT_NE(readAll(outputDirectory() / "bad2.log").find("missing.yaml"), std::string::npos);

@@ -120,7 +120,7 @@ TEST(Collision2D, DiamondCornerAgainstFace)
 
 TEST(Collision2D, ContainmentWithoutEdgeCrossingIsACollision)
 {
-    // CL-CBS's edge-intersection test misses this case (pushr-code.md §3.2).
+    // CL-CBS's edge-intersection test misses this case (docs/original-pushr.md §3.2).
     const OrientedBox outer{1.0, 2.0, 0.3, 1.0, 0.5};
     const OrientedBox inner{1.0, 2.0, 1.2, 0.1, 0.05};
     EXPECT_TRUE(overlaps(outer, inner));
@@ -193,7 +193,7 @@ TEST(Collision2D, ReferencePointPolicyIgnoresTheBody)
     Environment environment;
     environment.boundsPolicy = BoundsPolicy::ReferencePointOnly;
     const Footprint car = Footprint::mushrCar();
-    // PuSHR's drop-off goals put the rear axle on the edge with half the car outside (pushr-code.md §2.2).
+    // PuSHR's drop-off goals put the rear axle on the edge with half the car outside (docs/original-pushr.md §2.2).
     EXPECT_FALSE(footprintCollides(car, {0.0, 0.45, -M_PI}, environment));
     EXPECT_FALSE(footprintCollides(car, {4.0, 6.0, M_PI / 4}, environment));
     EXPECT_TRUE(footprintCollides(car, {-0.01, 3.0, 0.0}, environment));

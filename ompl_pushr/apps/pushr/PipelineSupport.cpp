@@ -88,7 +88,7 @@ namespace ompl_pushr::cli
 
     std::string paperScenarioName(const std::string &scenarioName)
     {
-        // The inferred correspondence of pushr-code.md §2.3 / data/scenarios/README.md.
+        // The inferred correspondence of docs/original-pushr.md §2.3 / data/scenarios/README.md.
         static const std::vector<std::pair<std::string, std::string>> names = {
             {"ex1", "S2.a"}, {"ex4", "S2.b"}, {"ex2", "S3.a"}, {"ex5", "S3.b"},
             {"ex9", "S3.c"}, {"ex3", "S4.a"}, {"ex6", "S4.b"}, {"ex8", "S4.c"}};

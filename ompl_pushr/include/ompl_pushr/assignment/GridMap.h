@@ -24,7 +24,7 @@ namespace ompl_pushr
     /** \brief "(x, y)", for messages. */
     std::string toString(const GridCell &cell);
 
-    /** \brief The coarse occupancy grid task assignment works on (pushr-code.md §4): 4-connected moves
+    /** \brief The coarse occupancy grid task assignment works on (docs/original-pushr.md §4): 4-connected moves
         plus wait, every cell either free or blocked. A grid may carry a metric frame (origin and cell
         size) so that workspace points map to cells the way the original does, floor((x - minx) / cell). */
     class GridMap

@@ -33,7 +33,7 @@ namespace ompl_pushr
         std::vector<int> taskOfRobot;  ///< block index per robot, -1 = idle this round
         double cost{0.0};              ///< ECBS-TA's sum of grid path costs (steps)
         /** \brief Sum over the pairs of shortest grid distance start -> block -> goal (the Manhattan
-            cost of pushr-code.md §4 on an obstacle-free grid). */
+            cost of docs/original-pushr.md §4 on an obstacle-free grid). */
         double assignmentCost{0.0};
         double lowerBound{0.0};                    ///< proven lower bound of the round's optimal cost
         std::vector<GridCell> startCells;          ///< where the robots start this round
@@ -57,7 +57,7 @@ namespace ompl_pushr
         of \e cellSize metres (0 = 1 / scale), the static obstacles blocked. */
     std::shared_ptr<GridMap> scenarioGrid(const Scenario &scenario, double cellSize = 0.0);
 
-    /** \brief PuSHR's task assignment (paper Sec. IV-B, pushr-code.md §1.4): robots and blocks are
+    /** \brief PuSHR's task assignment (paper Sec. IV-B, docs/original-pushr.md §1.4): robots and blocks are
         mapped to grid cells; each block is a task [block cell, block goal cell]; ECBS-TA assigns them.
         - n > m: one round; the min-cost matching gives the m tasks to the robots that are cheapest
           together, the other robots stay idle.

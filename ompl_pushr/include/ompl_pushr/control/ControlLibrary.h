@@ -13,7 +13,7 @@ namespace ompl_pushr
 {
     OMPL_CLASS_FORWARD(ControlLibrary);
 
-    /** \brief The fixed set of steering sequences the sampling MPC chooses from (pushr-code.md §5.2).
+    /** \brief The fixed set of steering sequences the sampling MPC chooses from (docs/original-pushr.md §5.2).
 
         The mother set holds every sequence of \e steeringBlocks constant-steering blocks, each block one
         of \e steeringLevels values spread evenly over [-steeringLimit, steeringLimit] and held for an equal

@@ -16,7 +16,7 @@ namespace ompl_pushr
             paper's J_cte(p_k, r_k) with a reference r_k per step (eq. 1). Exact on curves. */
         Path,
         /** The lateral offset from the line through the single reference point with its heading, as the
-            original code (pushr-code.md §5.5). On an arc this line departs from the plan by up to
+            original code (docs/original-pushr.md §5.5). On an arc this line departs from the plan by up to
             R (1 - cos(d_thr / R)), about 0.19 m for the free profile. */
         ReferenceLine
     };
@@ -34,7 +34,7 @@ namespace ompl_pushr
     };
 
     /** \brief The one explicit parameter set of TrackingMPC. The defaults are the paper's (Sec. IV-F, V)
-        and the original code's where the paper is silent (pushr-code.md §5.1), with the deliberate
+        and the original code's where the paper is silent (docs/original-pushr.md §5.1), with the deliberate
         departures documented on each member. Loaded from YAML by io/MPCParametersYaml.h
         (data/config/mpc.yaml is the bundled copy of these defaults). */
     struct MPCParameters
@@ -65,7 +65,7 @@ namespace ompl_pushr
         unsigned steeringBlocks{3};
         /** \brief Steering limit while not pushing, rad. 0.38 is the original MPC's range: it leaves
             0.066 rad of authority beyond the plans' 0.314 to correct errors on the tightest arcs, and the
-            MuSHR servo reaches it (pushr-code.md §6.2). */
+            MuSHR servo reaches it (docs/original-pushr.md §6.2). */
         double freeSteeringLimit{0.38};
         /** \brief Steering limit while pushing, rad. It must leave authority above the plans' push curvature
             (the paper's stable-pushing limit 0.17 rad, which CL-CBS uses at full lock on every push arc) and
@@ -102,14 +102,14 @@ namespace ompl_pushr
         /** \brief a_col: weight of the proximity to the other robots. */
         double collisionWeight{15.0};
         /** \brief Proximity cost of one other robot at distance d at one step: 2 - d / collisionScale while
-            d <= collisionCutoff, else 0 (the original's form, pushr-code.md §5.5; the paper's eq. 3 writes
+            d <= collisionCutoff, else 0 (the original's form, docs/original-pushr.md §5.5; the paper's eq. 3 writes
             the hinge max(d_thr - d, 0)). Metres. */
         double collisionScale{0.5};
         /** \brief Distance beyond which another robot costs nothing, metres. */
         double collisionCutoff{0.75};
         /** \brief How many seconds behind its schedule the robot aims to be, s. The original's timing term
             v (t_r + 1.5 - j dt - t_now) amounts to 1.5 s (its horizon) of deliberate lag, which makes an
-            on-schedule robot pause (pushr-code.md §5.5); 0 tracks the schedule itself. */
+            on-schedule robot pause (docs/original-pushr.md §5.5); 0 tracks the schedule itself. */
         double timingOffset{0.0};
         ///@}
 

@@ -65,7 +65,7 @@ namespace ompl_pushr
     };
 
     /** \brief The decentralised sampling MPC of PuSHR that tracks one robot's timed plan and keeps clear of
-        the other robots (Talia et al., Sec. IV-D; pushr-code.md §5).
+        the other robots (Talia et al., Sec. IV-D; docs/original-pushr.md §5).
 
         @par Short description
         Every call scores each sequence of a fixed ControlLibrary, rolled out from the robot's pose over

@@ -17,7 +17,7 @@ namespace ompl_pushr
     };
 
     /** \brief An instance in the YAML format of libMultiRobotPlanning's ecbs_ta example (the files in
-        ../shared/benchmarks/ecbs_ta/):
+        benchmarks/data/ecbs_ta/):
         \code
         map: {dimensions: [W, H], obstacles: [[x, y], ...]}
         agents: [{name: agent0, start: [x, y], potentialGoals: [[x, y], ...]}, ...]

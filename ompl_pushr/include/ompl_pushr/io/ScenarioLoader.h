@@ -15,7 +15,7 @@ namespace ompl_pushr
     /** \brief Parses the text of a PuSHR scenario. \e sourceName is used in messages and, through its
         stem, as the scenario name.
 
-        Both formats of the original (pushr-code.md §2) are recognised by the shape of the first car:
+        Both formats of the original (docs/original-pushr.md §2) are recognised by the shape of the first car:
         - format A: `carK: {start: [x, y, yaw], waypoints: [[block start], [block goal], ...]}`; car K
           pushes the blocks whose start/goal pairs are its waypoints, in order, so the scenario carries a
           given assignment. `num_waypoint` (optional) is 2 per block pushed by each car.

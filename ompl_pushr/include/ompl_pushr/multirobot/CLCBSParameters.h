@@ -8,7 +8,7 @@ namespace ompl_pushr
 {
     /** \brief Tunables of CL-CBS and of the prioritized planner that shares its low level.
 
-        Step costs follow CL-CBS (pushr-code.md §3.3): a primitive costs its arc length (one step
+        Step costs follow CL-CBS (docs/original-pushr.md §3.3): a primitive costs its arc length (one step
         length; a wait costs one step length too) multiplied by \e penaltyTurning for an arc,
         \e penaltyHardTurning for a left-right switch, \e penaltyReversing for a reverse move and
         \e penaltyDirectionChange for a forward-reverse switch. With every penalty >= 1 and a weight

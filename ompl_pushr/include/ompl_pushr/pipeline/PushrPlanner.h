@@ -33,7 +33,7 @@ namespace ompl_pushr
         Blocks that are not carried are box obstacles for everyone in every segment. A segment starts
         for every robot only when the previous segment's makespan is over, so what is executed is
         exactly what was verified; the original let each robot start its next segment on its own
-        (pushr-code.md §7). Every segment is re-checked by validatePlan(); a straight segment the
+        (docs/original-pushr.md §7). Every segment is re-checked by validatePlan(); a straight segment the
         validator rejects is planned with CL-CBS instead.
 
         @par External documentation
@@ -71,7 +71,7 @@ namespace ompl_pushr
 
     /** \brief The assignment the scenario itself gives, as rounds (rounds[r][i] = block or -1): format A's
         per-car lists, or for format B task j to robot j mod n in file order (the original's baselines,
-        pushr-code.md §1.4). */
+        docs/original-pushr.md §1.4). */
     std::vector<std::vector<int>> givenAssignmentRounds(const Scenario &scenario);
 
     /** \brief Where the rear axle is when the bumper of a car with \e footprint is \e gap short of the face

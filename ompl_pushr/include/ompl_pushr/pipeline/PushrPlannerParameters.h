@@ -11,7 +11,7 @@
 namespace ompl_pushr
 {
     /** \brief Every tunable of PushrPlanner, defaulting to the paper's values (Sec. IV-F, V) and the
-        original code's geometry (pushr-code.md §3.6). */
+        original code's geometry (docs/original-pushr.md §3.6). */
     struct PushrPlannerParameters
     {
         /** \name Car and profiles
@@ -41,7 +41,7 @@ namespace ompl_pushr
             pushing footprint is lengthened by the same gap so that it always covers the block. */
         double contactGap{0.01};
         /** \brief Length of the straight final approach and of the straight final push (m); CL-CBS plans
-            to a pre-goal this far behind (pushr-code.md §1.3). 0 disables the straights. */
+            to a pre-goal this far behind (docs/original-pushr.md §1.3). 0 disables the straights. */
         double finalStraightLength{0.5};
         /** \brief The shortest straight tried when the full one makes a robot's path much longer or
             impossible (m): with the pushing radius of 1.69 m a goal against a wall may leave no room for
@@ -60,7 +60,7 @@ namespace ompl_pushr
         ///@{
         /** \brief The CL-CBS parameters of the forward-only segments (steering, reverse and footprints come
             from the profiles above). PuSHR's profile, with the Dubins shot tried from 10 footprint lengths
-            as the original's forward-only profiles (pushr-code.md §3.4): from 3 the lattice alone cannot
+            as the original's forward-only profiles (docs/original-pushr.md §3.4): from 3 the lattice alone cannot
             line a pushing car up with goals against the workspace edge. */
         CLCBSParameters clcbs{forwardSearchParameters()};
         /** \brief The CL-CBS parameters of the approaches with back-off (reverse allowed): PuSHR's profile,
@@ -82,7 +82,7 @@ namespace ompl_pushr
         ///@{
         BoundsPolicy boundsPolicy{BoundsPolicy::FootprintInside};
         /** \brief How far the footprint may leave the workspace (m): the goals of the original put the
-            car body up to 0.1 m beyond the 4 x 6 m rectangle (pushr-code.md §2.2). */
+            car body up to 0.1 m beyond the 4 x 6 m rectangle (docs/original-pushr.md §2.2). */
         double boundsMargin{0.5};
         ///@}
 

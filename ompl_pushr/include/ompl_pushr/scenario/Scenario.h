@@ -35,7 +35,7 @@ namespace ompl_pushr
         double dyaw{0.0};
     };
 
-    /** \brief The file format a scenario was read from (pushr-code.md §2). */
+    /** \brief The file format a scenario was read from (docs/original-pushr.md §2). */
     enum class ScenarioFormat
     {
         Unspecified,      ///< built in code
@@ -71,7 +71,7 @@ namespace ompl_pushr
         /** \brief Format A's manual assignment: for each robot, the blocks it pushes, in order. */
         std::optional<std::vector<std::vector<int>>> givenAssignment;
         /** \brief Grid cells per metre for ECBS-TA and time steps per second for CL-CBS (the original's
-            double use of one number, pushr-code.md §2). */
+            double use of one number, docs/original-pushr.md §2). */
         double scale{2.0};
         StartPerturbation randomness;
         ScenarioFormat format{ScenarioFormat::Unspecified};

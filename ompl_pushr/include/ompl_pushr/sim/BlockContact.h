@@ -5,7 +5,7 @@
 #include "ompl_pushr/validity/Collision2D.h"
 
 /* Quasistatic mechanics of a car pushing a block on the floor (Lynch & Mason, "Stable Pushing", IJRR 1996;
-   Goyal, Ruina & Papadopoulos 1991 for the limit surface; shared/reference/stable-pushing.md).
+   Goyal, Ruina & Papadopoulos 1991 for the limit surface; docs/stable-pushing.md).
 
    The car is a kinematic pusher (its motion is given); the block has no inertia: at every instant the
    contact forces balance the floor friction, whose wrench lies on the block's limit surface. With the

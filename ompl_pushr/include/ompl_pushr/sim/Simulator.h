@@ -43,7 +43,7 @@ namespace ompl_pushr
         unsigned substeps{5};
         double wheelbase{kMushrWheelbase};
         /** \brief The car's rigid body, for car-car collisions and block contact. The default is the MuSHR
-            body (0.27 m wide, 0.08 m behind the rear axle; pushr-code.md §6.2) with the bumper where the
+            body (0.27 m wide, 0.08 m behind the rear axle; docs/original-pushr.md §6.2) with the bumper where the
             planners put it, 0.40 m ahead of the rear axle, so that the contact geometry is the plans'. The
             planners' own footprint (0.35 x 0.50 m) is padded around it. */
         Footprint carBody{0.40, 0.08, 0.135};

@@ -10,7 +10,7 @@ namespace ompl_pushr
     /** \brief The tightest turn a car can make while a block stays put on its front bumper, from the
         physics of quasistatic pushing with a line contact (Lynch & Mason, "Stable Pushing", IJRR 1996;
         PuSHR, Talia et al., Sec. IV-E and Fig. 4). Background and the reproducible values:
-        shared/reference/stable-pushing.md.
+        docs/stable-pushing.md.
 
         Frame: the block's centre of friction is the origin, the car pushes along +y, the contact edge
         spans lateral offsets [-b, b] a distance d behind the centre, and the rear axle is D = wheelbase

@@ -26,7 +26,7 @@ namespace ompl_pushr
         /** The whole footprint inside the bounds grown by Environment::boundsMargin (default). */
         FootprintInside,
         /** Only the rear-axle reference point inside the bounds: the original PuSHR behaviour, which
-            needs a physical arena larger than the 4 x 6 m workspace (pushr-code.md §2.2). */
+            needs a physical arena larger than the 4 x 6 m workspace (docs/original-pushr.md §2.2). */
         ReferencePointOnly
     };
 

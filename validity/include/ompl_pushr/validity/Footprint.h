@@ -14,7 +14,7 @@ namespace ompl_pushr
         double back{0.10};
         double halfWidth{0.175};
 
-        /** \brief The MuSHR planning footprint (0.40 m front, 0.10 m back, 0.35 m wide; pushr-code §3.1). */
+        /** \brief The MuSHR planning footprint (0.40 m front, 0.10 m back, 0.35 m wide; docs/original-pushr.md §3.1). */
         static Footprint mushrCar() { return {0.40, 0.10, 0.175}; }
 
         /** \brief The MuSHR footprint while a block of side \e blockSize sits on its bumper: the block
