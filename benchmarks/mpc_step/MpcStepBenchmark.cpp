@@ -94,7 +94,7 @@ int main(int argc, char **argv)
         const CarControl control = mpc.computeControl(pose, time, others);
         const auto stop = std::chrono::steady_clock::now();
         microseconds.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
-        pose = integrateControl(pose, control, 0.05, parameters.wheelbase);
+        pose = integrateControl(pose, control, 0.05, parameters.physics.car.wheelbase);
         time += 0.05;
         restart = mpc.isFinished() || time > plan.back().time + 10.0;
     }

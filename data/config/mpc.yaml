@@ -1,9 +1,9 @@
 # TrackingMPC parameters (ompl_pushr/control/MPCParameters.h): the paper's values (PuSHR, Sec. IV-D/F, V)
 # and the original code's where the paper is silent (docs/original-pushr.md §5). Every key is
 # optional; this file spells out the defaults. Load with ompl_pushr::loadMPCParameters().
+# The car (wheelbase, footprints) and the contact (whose stable-pushing limit caps the push steering)
+# are not MPC parameters: they come from the scenario's physics (ompl_pushr/state_spaces/PushingPhysics.h).
 
-# Car
-wheelbase: 0.29              # m, rear axle to front axle
 speed: 0.4                   # m/s, v: the speed of every moving rollout (and of the plans)
 
 # Control library: K sequences (the stop included) of N steps of dt, dispersion-selected from the
@@ -14,7 +14,7 @@ step_duration: 0.125         # s, dt (N dt v = 0.6 m)
 steering_levels: 9           # odd, so that straight is a level
 steering_blocks: 3
 free_steering_limit: 0.38    # rad, the original MPC's range: authority beyond the plans' 0.314
-push_steering_limit: 0.20    # rad: the plans push at 0.17 (full lock), the simulated contact holds to 0.252
+push_steering_limit: 0.20    # rad: a cap; never above the physics' stable-pushing limit (0.17 by default)
 
 # Reference
 look_ahead_distance: 0.6     # m, d_thr
@@ -34,7 +34,5 @@ timing_offset: 0.0           # s behind schedule to aim for (the original's timi
 goal_tolerance: 0.02         # m: finished this close to the final pose (or past it)
 gear_switch_tolerance: 0.05  # m: the gear changes this close to a cusp (or past it)
 
-# Feasibility: rollouts whose footprint leaves the workspace are never chosen
-footprint: {front: 0.40, back: 0.10, half_width: 0.175}       # the planners' car footprint
-push_footprint: {front: 0.50, back: 0.10, half_width: 0.175}  # with the block on the bumper
+# Feasibility: rollouts whose (planning or carrying) footprint leaves the arena are never chosen
 avoid_obstacles: true        # static obstacles make rollouts infeasible too

@@ -1,23 +1,42 @@
 #include "ompl_pushr/state_spaces/CarKinematics.h"
 
-#include <limits>
-
-namespace
-{
-    /** sin(x) / x, accurate near 0 where the quotient would lose all digits. */
-    double sinc(double x)
-    {
-        if (std::fabs(x) < 1e-4)
-        {
-            const double x2 = x * x;
-            return 1.0 - x2 / 6.0 * (1.0 - x2 / 20.0);
-        }
-        return std::sin(x) / x;
-    }
-}  // namespace
-
 namespace ompl_pushr
 {
+    std::optional<ArcMotion> reconstructArc(const Pose2 &from, const Pose2 &to, bool forward, double tolerance)
+    {
+        const double c = std::cos(from.yaw);
+        const double s = std::sin(from.yaw);
+        const double dx = to.x - from.x;
+        const double dy = to.y - from.y;
+        const double localX = c * dx + s * dy;
+        const double localY = -s * dx + c * dy;
+        const double headingChange = angleDifference(to.yaw, from.yaw);
+        if (std::hypot(localX, localY) <= tolerance && std::fabs(headingChange) <= tolerance)
+            return ArcMotion{};
+
+        std::optional<ArcMotion> best;
+        for (const double turn : {headingChange, headingChange - 2.0 * M_PI, headingChange + 2.0 * M_PI})
+        {
+            if (std::fabs(turn) >= 2.0 * M_PI)
+                continue;
+            const double half = 0.5 * turn;
+            const double offRay = -localX * std::sin(half) + localY * std::cos(half);
+            if (std::fabs(offRay) > tolerance)
+                continue;
+            const double alongRay = localX * std::cos(half) + localY * std::sin(half);
+            ArcMotion motion;
+            // arc length = turn / curvature and alongRay = 2 sin(turn / 2) / curvature.
+            motion.length = std::fabs(std::sin(half)) < 1e-12 ? alongRay : turn * alongRay / (2.0 * std::sin(half));
+            if (std::fabs(motion.length) <= tolerance && std::fabs(turn) > tolerance)
+                continue;  // a turn on the spot is no car motion
+            motion.curvature = motion.length != 0.0 ? turn / motion.length : 0.0;
+            const bool gearMatches = forward ? motion.length >= -tolerance : motion.length <= tolerance;
+            if (gearMatches && (!best || std::fabs(motion.length) < std::fabs(best->length)))
+                best = motion;
+        }
+        return best;
+    }
+
     double turningRadius(double wheelbase, double steering)
     {
         const double tangent = std::tan(std::fabs(steering));
@@ -27,17 +46,6 @@ namespace ompl_pushr
     double steeringForRadius(double wheelbase, double radius)
     {
         return std::atan(wheelbase / radius);
-    }
-
-    Pose2 advanceAlongArc(const Pose2 &start, double curvature, double arcLength)
-    {
-        // The chord of an arc with turn angle w has length s * sinc(w / 2) and points along the mean
-        // heading; unlike (sin(yaw + w) - sin(yaw)) / curvature this has no cancellation as w -> 0.
-        const double turn = curvature * arcLength;
-        const double chord = arcLength * sinc(0.5 * turn);
-        const double chordHeading = start.yaw + 0.5 * turn;
-        return {start.x + chord * std::cos(chordHeading), start.y + chord * std::sin(chordHeading),
-                normalizeAngle(start.yaw + turn)};
     }
 
     Pose2 integrateControl(const Pose2 &start, const CarControl &control, double duration, double wheelbase)

@@ -16,6 +16,16 @@ namespace ompl_pushr
                                             " must be finite and positive, got " + std::to_string(value));
         }
 
+        /** c = m_max / f_max of a square block of side \e blockSize under \e pressure. */
+        double limitSurfaceRadiusOf(SupportPressure pressure, double blockSize)
+        {
+            if (pressure == SupportPressure::UniformSquare)
+                return blockSize * (std::sqrt(2.0) + std::log(1.0 + std::sqrt(2.0))) / 6.0;
+            // A disc of radius a = sqrt(2) d covers the square's corners; uniform pressure over it gives
+            // m_max = mu N (2 a / 3), with d = blockSize / 2.
+            return std::sqrt(2.0) * blockSize / 3.0;
+        }
+
         void requireSteering(const std::optional<double> &value, const char *name)
         {
             if (value && !(*value > 0.0 && *value < 0.5 * M_PI))
@@ -24,18 +34,68 @@ namespace ompl_pushr
         }
     }  // namespace
 
+    const char *toString(SupportPressure pressure)
+    {
+        return pressure == SupportPressure::UniformSquare ? "uniform_square" : "uniform_disc";
+    }
+
+    double paperBumperFriction()
+    {
+        // The limit-surface closed form inverted for the MuSHR body and the 0.1 m cube: the friction term
+        // D / mu is the binding one at 0.17 rad, so mu = D tan(0.17) / wheelbase (checked by a test).
+        const CarGeometry car;
+        const double blockSize = 0.1;
+        const double centreToRearAxle = car.bumperAhead + 0.5 * blockSize;
+        return centreToRearAxle * std::tan(kPaperPushSteeringLimit) / car.wheelbase;
+    }
+
+    StablePushing::Parameters StablePushing::forCar(const CarGeometry &car, const ContactModel &contact,
+                                                    double blockSize)
+    {
+        Parameters parameters;
+        parameters.bumperFriction = contact.bumperFriction;
+        parameters.floorFriction = contact.floorFriction;
+        parameters.blockWeight = contact.blockWeight;
+        parameters.pressure = contact.pressure;
+        parameters.blockSize = blockSize;
+        parameters.contactHalfWidth = 0.5 * blockSize;
+        parameters.wheelbase = car.wheelbase;
+        parameters.bumperToFrontAxle = car.bumperToFrontAxle();
+        return parameters;
+    }
+
     StablePushing::Parameters StablePushing::mushrSandpaperBumper()
     {
         Parameters parameters;
         parameters.bumperFriction = 0.214;
+        parameters.bumperToFrontAxle = 0.07;
         return parameters;
     }
 
     StablePushing::Parameters StablePushing::mushrPlasticBumper()
     {
-        Parameters parameters;
+        Parameters parameters = mushrSandpaperBumper();
         parameters.bumperFriction = 0.142;
         return parameters;
+    }
+
+    double StablePushing::frictionForSteeringLimit(const Parameters &parameters, double steering)
+    {
+        if (!(steering > 0.0 && steering < 0.5 * M_PI))
+            throw std::invalid_argument("StablePushing: the steering limit must lie in (0, pi/2) rad, got " +
+                                        std::to_string(steering));
+        Parameters probe = parameters;
+        probe.bumperFriction = 1.0;
+        const StablePushing geometry(probe);
+        const double radius = turningRadius(geometry.parameters_.wheelbase, steering);
+        const double c = geometry.limitSurfaceRadius();
+        const double widthLimited =
+            (c * c + geometry.centreToRearAxle() * geometry.centreToContact()) / geometry.parameters_.contactHalfWidth;
+        if (widthLimited > radius)
+            throw std::invalid_argument("StablePushing: no friction reaches " + std::to_string(steering) +
+                                        " rad: the contact width limits the radius to " + std::to_string(widthLimited) +
+                                        " m");
+        return geometry.centreToRearAxle() / radius;
     }
 
     StablePushing::StablePushing() : StablePushing(Parameters{}) {}
@@ -72,16 +132,7 @@ namespace ompl_pushr
 
     double StablePushing::limitSurfaceRadius() const
     {
-        switch (parameters_.pressure)
-        {
-            case PressureModel::UniformSquare:
-                return parameters_.blockSize * (std::sqrt(2.0) + std::log(1.0 + std::sqrt(2.0))) / 6.0;
-            case PressureModel::UniformDisc:
-            default:
-                // A disc of radius a = sqrt(2) d covers the square's corners; uniform pressure over it
-                // gives m_max = mu N (2 a / 3).
-                return 2.0 * std::sqrt(2.0) * centreToContact() / 3.0;
-        }
+        return limitSurfaceRadiusOf(parameters_.pressure, parameters_.blockSize);
     }
 
     double StablePushing::maxFrictionForce() const

@@ -30,7 +30,7 @@ TEST_F(PipelineCommands, PlanWritesAValidPlanFileAndSvg)
     EXPECT_EQ(json["status"], "solved");
     EXPECT_EQ(json["valid"], true);
     EXPECT_EQ(json["robots"].size(), 2u);
-    EXPECT_EQ(json["segments"].size(), 4u);
+    EXPECT_EQ(json["segments"].size(), 5u);  // approach, final approach, push, final push, release
     EXPECT_GT(json["makespan_s"].get<double>(), 10.0);
     // The last point of each robot's trajectory is at the makespan.
     for (const auto &robot : json["robots"])
@@ -91,8 +91,7 @@ TEST_F(PipelineCommands, BadScenarioExitsOneAndLeavesNoFile)
 
 TEST_F(PipelineCommands, UnwritableOutputIsAnInputError)
 {
-    const CommandRun result =
-        run({"plan", scenarioFile("ex1"), "-o", (directory_ / "no/such/dir/plan.json").string()});
+    const CommandRun result = run({"plan", scenarioFile("ex1"), "-o", (directory_ / "no/such/dir/plan.json").string()});
     EXPECT_EQ(result.exitCode, 1) << result.err;
     EXPECT_NE(result.err.find("cannot be written"), std::string::npos) << result.err;
 }
@@ -129,8 +128,7 @@ TEST_F(PipelineCommands, PlanningFailureExitsThreeAndLeavesNoFile)
 TEST_F(PipelineCommands, TimeoutExitsThreeWithJsonStatus)
 {
     const fs::path plan = directory_ / "plan.json";
-    const CommandRun result =
-        run({"plan", scenarioFile("ex3"), "-o", plan.string(), "--time-limit", "1e-9", "--json"});
+    const CommandRun result = run({"plan", scenarioFile("ex3"), "-o", plan.string(), "--time-limit", "1e-9", "--json"});
     EXPECT_EQ(result.exitCode, 3) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);
     EXPECT_EQ(json["status"], "timeout");

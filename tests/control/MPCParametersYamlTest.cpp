@@ -51,15 +51,13 @@ TEST_F(MPCParametersYamlTest, ReadsWhatItWritesAndKeepsDefaultsForMissingKeys)
     custom.crossTrackWeight = 150.5;
     custom.rolloutCount = 40;
     custom.crossTrackModel = CrossTrackModel::ReferenceLine;
-    custom.pushFootprint.front = 0.52;
+    custom.pushSteeringLimit = 0.15;
     custom.avoidObstacles = false;
     custom.timingOffset = 1.5;
     expectSame(parseMPCParameters(mpcParametersToYaml(custom), "round-trip"), custom);
 
-    const MPCParameters partial = parseMPCParameters("collision_weight: 0\nfootprint: {half_width: 0.2}\n", "x");
+    const MPCParameters partial = parseMPCParameters("collision_weight: 0\n", "x");
     EXPECT_EQ(partial.collisionWeight, 0.0);
-    EXPECT_EQ(partial.footprint.halfWidth, 0.2);
-    EXPECT_EQ(partial.footprint.front, MPCParameters{}.footprint.front);
     EXPECT_EQ(partial.crossTrackWeight, MPCParameters{}.crossTrackWeight);
     expectSame(parseMPCParameters("", "empty"), MPCParameters{});
 }
@@ -75,8 +73,9 @@ TEST_F(MPCParametersYamlTest, RejectsBadInputNamingTheKey)
     EXPECT_EQ(rejectedKey("steering_levels: 8\n"), "steering_levels");          // validated: must be odd
     EXPECT_EQ(rejectedKey("push_steering_limit: 2\n"), "push_steering_limit");  // beyond pi/2
     EXPECT_EQ(rejectedKey("cross_track_model: sideways\n"), "cross_track_model");
-    EXPECT_EQ(rejectedKey("footprint: {front: 0.4, depth: 1}\n"), "footprint.depth");
-    EXPECT_EQ(rejectedKey("footprint: 3\n"), "footprint");
+    // The car's geometry is the scenario's physics, not an MPC parameter.
+    EXPECT_EQ(rejectedKey("footprint: {front: 0.4, back: 0.1, half_width: 0.175}\n"), "footprint");
+    EXPECT_EQ(rejectedKey("wheelbase: 0.29\n"), "wheelbase");
     EXPECT_EQ(rejectedKey("avoid_obstacles: maybe\n"), "avoid_obstacles");
     EXPECT_EQ(rejectedKey("[1, 2]\n"), "");
     EXPECT_EQ(rejectedKey("speed: [0.4\n"), "");  // not YAML

@@ -17,6 +17,8 @@ using namespace ompl_pushr::test;
 namespace
 {
     constexpr double kControlPeriod = 0.05;  // 20 Hz
+    /** The planner's default push steering: the default physics' stable limit 0.17 rad minus its 0.02 rad margin. */
+    constexpr double kPlannedPushSteering = 0.15;
 
     /** A workspace large enough that the bounds never matter. */
     Environment openWorkspace()
@@ -254,7 +256,8 @@ TEST_F(TrackingMPCTest, NeverChoosesARolloutThatLeavesTheWorkspace)
             EXPECT_TRUE(mpc.getStatus().feasible);
             EXPECT_EQ(feasible[chosen], parameters.horizonSteps);
             for (unsigned j = 0; j < parameters.horizonSteps; ++j)
-                EXPECT_TRUE(insideBounds(parameters.footprint.at(mpc.lastRolloutPose(chosen, j)), walled.bounds, 0.0));
+                EXPECT_TRUE(
+                    insideBounds(parameters.footprint(false).at(mpc.lastRolloutPose(chosen, j)), walled.bounds, 0.0));
             if (std::any_of(feasible.begin(), feasible.end(), [&](unsigned n) { return n < parameters.horizonSteps; }))
                 ++callsWithInfeasibleRollouts;
             straightWasInfeasible =
@@ -263,14 +266,14 @@ TEST_F(TrackingMPCTest, NeverChoosesARolloutThatLeavesTheWorkspace)
     EXPECT_GT(callsWithInfeasibleRollouts, 10u);
     EXPECT_TRUE(straightWasInfeasible);
     for (const Pose2 &pose : result.poses)
-        EXPECT_TRUE(insideBounds(parameters.footprint.at(pose), walled.bounds, 0.0));
+        EXPECT_TRUE(insideBounds(parameters.footprint(false).at(pose), walled.bounds, 0.0));
 }
 
 TEST_F(TrackingMPCTest, UsesThePushLibraryWhilePushing)
 {
     TrackingMPC mpc({}, openWorkspace());
-    // A push along the plans' tightest arc (0.17 rad), starting a little outside it.
-    const Trajectory plan = makePlan({0.0, 0.0, 0.0}, repeat(forward(0.17, Phase::Push), 12));
+    // A push along the plans' tightest arc, starting a little outside it.
+    const Trajectory plan = makePlan({0.0, 0.0, 0.0}, repeat(forward(kPlannedPushSteering, Phase::Push), 12));
     double largestSteering = 0.0;
     const LoopResult result = runLoop(mpc, plan, {0.0, -0.03, 0.0}, plan.back().time + 3.0, {},
                                       [&](double)
@@ -280,7 +283,9 @@ TEST_F(TrackingMPCTest, UsesThePushLibraryWhilePushing)
                                       });
     for (const CarControl &control : result.controls)
         largestSteering = std::max(largestSteering, std::fabs(control.steering));
-    EXPECT_DOUBLE_EQ(largestSteering, MPCParameters{}.pushSteeringLimit);
+    // The stable-pushing limit of the default physics (0.17 rad), below the configured cap of 0.20.
+    EXPECT_DOUBLE_EQ(largestSteering, MPCParameters{}.pushSteering());
+    EXPECT_NEAR(MPCParameters{}.pushSteering(), 0.17, 1e-12);
     EXPECT_LT(result.finalError, 0.03);
 
     // The approach just before a push already keeps to the push limit (the bumper meets the block there).
@@ -295,10 +300,10 @@ TEST_F(TrackingMPCTest, UsesThePushLibraryWhilePushing)
 
 TEST_F(TrackingMPCTest, SteeringAuthorityBeyondThePlanLetsAPushArcBeReachedFromInside)
 {
-    // On an arc planned at the plans' push limit (0.17 rad), a robot that starts inside it overshoots to the
-    // outside and cannot come back without steering beyond the plan's curvature: why the MPC's push limit
-    // (MPCParameters::pushSteeringLimit) is not the plans' own. The default's 0.03 rad of authority fixes it.
-    const Trajectory plan = makePlan({0.0, 0.0, 0.0}, repeat(forward(0.17, Phase::Push), 12));
+    // On an arc planned at the plans' push steering, a robot that starts inside it overshoots to the outside
+    // and cannot come back without steering beyond the plan's curvature: why the planner pushes below the
+    // stable limit the MPC may use. The default's 0.02 rad of authority fixes it.
+    const Trajectory plan = makePlan({0.0, 0.0, 0.0}, repeat(forward(kPlannedPushSteering, Phase::Push), 12));
     auto finalError = [&](double pushLimit)
     {
         MPCParameters parameters;
@@ -306,7 +311,7 @@ TEST_F(TrackingMPCTest, SteeringAuthorityBeyondThePlanLetsAPushArcBeReachedFromI
         TrackingMPC mpc(parameters, openWorkspace());
         return runLoop(mpc, plan, {0.0, 0.06, 0.0}, plan.back().time + 3.0).finalError;
     };
-    EXPECT_GT(finalError(0.17), 0.08);
+    EXPECT_GT(finalError(kPlannedPushSteering), 0.08);
     EXPECT_LT(finalError(MPCParameters{}.pushSteeringLimit), 0.03);
 }
 

@@ -92,7 +92,7 @@ TEST_P(PlannedScenarios, PlansEveryBlockAndPassesTheValidator)
             ++pushes.at(block);
     EXPECT_TRUE(std::all_of(pushes.begin(), pushes.end(), [](int count) { return count == 1; }));
     // Four segments per round: approach, final approach, push, final push.
-    EXPECT_EQ(p.segments.size(), 4 * p.rounds.size());
+    EXPECT_EQ(p.segments.size(), 5 * p.rounds.size());
 }
 
 TEST_P(PlannedScenarios, PushingRobotsEndWithTheirBlockOnTheGoal)
@@ -100,16 +100,20 @@ TEST_P(PlannedScenarios, PushingRobotsEndWithTheirBlockOnTheGoal)
     const Plan &p = plan();
     ASSERT_TRUE(p.solved()) << p.message;
     const Scenario &s = scenario();
-    const PushrPlannerParameters parameters;
-    for (std::size_t i = 0; i < p.blocksOfRobot.size(); ++i)
+    for (const PlanSegment &segment : p.segments)
     {
-        if (p.blocksOfRobot[i].empty())
+        if (segment.kind != SegmentKind::FinalPush)
             continue;
-        const Block &last = s.blocks[p.blocksOfRobot[i].back()];
-        // The block centre is front + size/2 + gap ahead of the rear axle at the end of the last push.
-        const Pose2 carried = offsetAlongHeading(
-            p.trajectories[i].back().pose, parameters.carFootprint.front + 0.5 * last.size + parameters.contactGap);
-        EXPECT_LT(distanceXY(carried, last.goal), 0.01) << "robot " << i;
+        for (std::size_t i = 0; i < p.robotCount(); ++i)
+        {
+            const int block = p.rounds[segment.round][i];
+            if (block < 0)
+                continue;
+            // At the end of the push the block rides on the bumper, centred on its goal.
+            const Pose2 carried =
+                s.physics.car.blockOnBumper(poseAtTime(p.trajectories[i], segment.endTime()), s.blocks[block].size);
+            EXPECT_LT(distanceXY(carried, s.blocks[block].goal), 0.01) << "robot " << i;
+        }
     }
 }
 
@@ -170,9 +174,7 @@ TEST_P(PlannedScenarios, BlocksNeverOverlapARobotThatIsNotCarryingThem)
                 if (carriedNow)
                 {
                     carrier = pusher - taskOf.begin();
-                    blockPose = offsetAlongHeading(
-                        poseAtTime(p.trajectories[carrier], t),
-                        parameters.carFootprint.front + 0.5 * s.blocks[b].size + parameters.contactGap);
+                    blockPose = s.physics.car.blockOnBumper(poseAtTime(p.trajectories[carrier], t), s.blocks[b].size);
                 }
                 const OrientedBox box{blockPose.x, blockPose.y, blockPose.yaw, 0.5 * s.blocks[b].size,
                                       0.5 * s.blocks[b].size};
@@ -180,7 +182,7 @@ TEST_P(PlannedScenarios, BlocksNeverOverlapARobotThatIsNotCarryingThem)
                 {
                     if (static_cast<std::ptrdiff_t>(i) == carrier)
                         continue;
-                    const OrientedBox car = parameters.carFootprint.at(poseAtTime(p.trajectories[i], t));
+                    const OrientedBox car = Footprint::body(s.physics.car).at(poseAtTime(p.trajectories[i], t));
                     EXPECT_FALSE(overlaps(car, box))
                         << "robot " << i << " overlaps block " << b << " at t = " << t << " (" << toString(segment.kind)
                         << ", round " << segment.round + 1 << ")";
@@ -283,54 +285,83 @@ TEST(PushrPlanner, FewerRobotsThanBlocksPlansTwoRoundsWithABackOff)
     const Plan plan = PushrPlanner().plan(scenario);
     ASSERT_TRUE(plan.solved()) << plan.message;
     ASSERT_EQ(plan.rounds.size(), 2u);
-    EXPECT_EQ(plan.segments.size(), 8u);
-    // The robot with a second block leaves the first one in reverse, labelled as back-off; reverse is
-    // used in the later rounds' approaches only.
-    bool backedOff = false;
+    const SegmentKind order[] = {SegmentKind::Approach, SegmentKind::FinalApproach, SegmentKind::Push,
+                                 SegmentKind::FinalPush, SegmentKind::Release};
+    ASSERT_EQ(plan.segments.size(), 10u);
+    for (std::size_t k = 0; k < plan.segments.size(); ++k)
+        EXPECT_EQ(plan.segments[k].kind, order[k % 5]) << "segment " << k;
+    // Reverse driving happens only where it is allowed: releasing a delivered block (labelled back-off), and
+    // the approach of the second round (the back-off profile).
     for (std::size_t i = 0; i < plan.robotCount(); ++i)
         for (const TrajectoryPoint &point : plan.trajectories[i])
-        {
-            if (point.phase == Phase::BackOff)
-            {
-                backedOff = true;
-                EXPECT_GE(plan.blocksOfRobot[i].size(), 2u);
-                EXPECT_EQ(point.direction, Direction::Reverse);
-            }
             if (point.direction == Direction::Reverse)
             {
-                const PlanSegment &second = plan.segments[4];
-                ASSERT_EQ(second.kind, SegmentKind::Approach);
-                EXPECT_GE(point.time, second.startTime - 1e-9);
-                EXPECT_LT(point.time, second.endTime());
+                const auto segment = std::find_if(
+                    plan.segments.begin(), plan.segments.end(),
+                    [&](const PlanSegment &s) { return point.time >= s.startTime - 1e-9 && point.time < s.endTime(); });
+                ASSERT_NE(segment, plan.segments.end());
+                if (segment->kind == SegmentKind::Release)
+                    EXPECT_EQ(point.phase, Phase::BackOff);
+                EXPECT_TRUE(segment->kind == SegmentKind::Release ||
+                            (segment->kind == SegmentKind::Approach && segment->round == 1))
+                    << "robot " << i << " reverses in " << toString(segment->kind) << " of round "
+                    << segment->round + 1;
             }
-        }
-    EXPECT_TRUE(backedOff);
     for (const PlanSegment &segment : plan.segments)
-        for (const RobotModel &robot : segment.problem.robots)
-            if (segment.round == 0 || segment.kind != SegmentKind::Approach)
-                EXPECT_FALSE(robot.allowReverse) << toString(segment.kind) << " of round " << segment.round + 1;
+        for (std::size_t i = 0; i < segment.problem.robotCount(); ++i)
+        {
+            const bool busy = plan.rounds[segment.round][i] >= 0;
+            const bool mayReverse = busy && (segment.kind == SegmentKind::Release ||
+                                             (segment.kind == SegmentKind::Approach && segment.round > 0));
+            EXPECT_EQ(segment.problem.robots[i].allowReverse, mayReverse)
+                << toString(segment.kind) << " of round " << segment.round + 1 << ", robot " << i;
+        }
 }
 
-TEST(PushrPlanner, ProfilesFollowThePaper)
+TEST(PushrPlanner, ProfilesFollowTheScenariosPhysics)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const Scenario scenario = loadScenario(scenarioPath("ex1"));
     const Plan plan = PushrPlanner().plan(scenario);
     ASSERT_TRUE(plan.solved()) << plan.message;
+    // Pushes are planned at the stable limit (0.17 rad with the default physics) minus the 0.02 rad margin.
+    ASSERT_EQ(plan.pushSteering.size(), scenario.blockCount());
+    for (double steering : plan.pushSteering)
+        EXPECT_NEAR(steering, 0.15, 1e-12);
     for (const PlanSegment &segment : plan.segments)
         for (std::size_t i = 0; i < segment.problem.robotCount(); ++i)
         {
             const RobotModel &robot = segment.problem.robots[i];
-            const bool pushing = segment.kind == SegmentKind::Push || segment.kind == SegmentKind::FinalPush;
-            EXPECT_DOUBLE_EQ(robot.maxSteering, pushing ? 0.17 : 0.314);
-            EXPECT_DOUBLE_EQ(robot.footprint.front, pushing ? 0.51 : 0.40);
-            EXPECT_FALSE(robot.allowReverse);
+            const int block = plan.rounds[segment.round][i];
+            const bool carrying =
+                block >= 0 && (segment.kind == SegmentKind::Push || segment.kind == SegmentKind::FinalPush ||
+                               segment.kind == SegmentKind::Release);
+            EXPECT_DOUBLE_EQ(robot.maxSteering, carrying ? 0.15 : 0.314);
+            EXPECT_DOUBLE_EQ(robot.footprint.front, carrying ? 0.53 : 0.40);  // carrying: 0.38 + 0.03 + 0.1 + 0.02
+            EXPECT_EQ(robot.allowReverse, segment.kind == SegmentKind::Release && block >= 0);
         }
-    // The approach ends with the bumper 1 cm short of the block face: the rear axle 0.46 m behind the centre.
+    // The approach ends with the bumper 3 cm short of the block face: the rear axle 0.46 m behind the centre.
     const Block &block = scenario.blocks[plan.blocksOfRobot[0].front()];
     const PlanSegment &finalApproach = plan.segments[1];
     ASSERT_EQ(finalApproach.kind, SegmentKind::FinalApproach);
     EXPECT_NEAR(distanceXY(finalApproach.problem.goals[0], block.start), 0.46, 1e-3);
+}
+
+TEST(PushrPlanner, PlansForTheScenariosFriction)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    Scenario scenario = loadScenario(scenarioPath("ex1"));
+    scenario.physics.contact.bumperFriction = 0.35;
+    const Plan plan = PushrPlanner().plan(scenario);
+    ASSERT_TRUE(plan.solved()) << plan.message;
+    EXPECT_DOUBLE_EQ(plan.physics.contact.bumperFriction, 0.35);
+    EXPECT_NEAR(plan.pushSteering.front(), scenario.physics.stableSteeringLimit(0.1) - 0.02, 1e-12);
+    EXPECT_GT(plan.pushSteering.front(), 0.2);
+    // A friction so low that nothing but a straight push is stable is refused before any search.
+    scenario.physics.contact.bumperFriction = 0.02;
+    const Plan hopeless = PushrPlanner().plan(scenario);
+    EXPECT_EQ(hopeless.status, PlanningStatus::Infeasible);
+    EXPECT_NE(hopeless.message.find("control margin"), std::string::npos) << hopeless.message;
 }
 
 TEST(PushrPlanner, GivenAssignmentIsUsedWhenAsked)

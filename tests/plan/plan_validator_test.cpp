@@ -207,9 +207,9 @@ TEST_F(PlanValidatorTest, TeleportsAndSidewaysJumpsAreCaught)
     const PlanValidationReport jump = validate(makeProblem(1), {sideways});
     EXPECT_EQ(jump.count(PlanViolationKind::NotACarMotion), 1u) << joined(jump);
 
-    // Turning on the spot is an arc of radius zero.
+    // Turning on the spot is no car motion.
     const Trajectory spin = PlanBuilder({0.0, 0.0, 0.0}).jump({0.0, 0.0, 0.5}).build();
-    EXPECT_EQ(validate(makeProblem(1), {spin}).count(PlanViolationKind::TooTightTurn), 1u);
+    EXPECT_EQ(validate(makeProblem(1), {spin}).count(PlanViolationKind::NotACarMotion), 1u);
 }
 
 TEST_F(PlanValidatorTest, WaitsMustNotMove)

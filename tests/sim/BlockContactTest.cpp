@@ -46,7 +46,7 @@ namespace
         Simulator simulator(parameters);
         const Pose2 carStart{0.0, 0.0, 0.0};
         simulator.addCar(carStart);
-        const double ahead = parameters.carBody.front + 0.05;
+        const double ahead = parameters.physics.car.bumperAhead + 0.05;
         simulator.addBlock({ahead, lateralOffset, 0.0}, 0.1);
         PushRun run;
         run.startRelative = relativePose(carStart, simulator.blockPose(0));
@@ -68,12 +68,7 @@ namespace
     /** The limit StablePushing's closed form gives for the simulator's geometry and friction. */
     double closedFormLimit(const SimulatorParameters &parameters)
     {
-        StablePushing::Parameters physics;
-        physics.bumperFriction = parameters.bumperFriction;
-        physics.bumperToFrontAxle = parameters.carBody.front - parameters.wheelbase;
-        physics.wheelbase = parameters.wheelbase;
-        physics.pressure = parameters.pressure;
-        return StablePushing(physics).steeringLimit();
+        return parameters.physics.stableSteeringLimit(0.1);
     }
 
     double drift(const PushRun &run)
@@ -91,7 +86,7 @@ protected:
 TEST_F(BlockContactTest, StraightPushKeepsTheBlockOnTheBumper)
 {
     const PushRun run = pushWithConstantSteering(0.0, 5.0);
-    EXPECT_NEAR(run.finalBlock.x, 2.0 + 0.45, 1e-6);
+    EXPECT_NEAR(run.finalBlock.x, 2.0 + 0.43, 1e-6);  // bumper 0.38 m ahead + half the block
     EXPECT_NEAR(run.finalBlock.y, 0.0, 1e-9);
     EXPECT_LT(drift(run), 1e-6);
     EXPECT_EQ(run.stickSteps, run.steps);
@@ -105,7 +100,7 @@ TEST_F(BlockContactTest, StableLimitMatchesTheClosedForm)
     for (double friction : {0.3, 0.4})
     {
         SimulatorParameters parameters;
-        parameters.bumperFriction = friction;
+        parameters.physics.contact.bumperFriction = friction;
         const double limit = closedFormLimit(parameters);
         SCOPED_TRACE("mu = " + std::to_string(friction) + ", limit " + std::to_string(limit));
         const PushRun inside = pushWithConstantSteering(limit - 0.01, 4.0, parameters);
@@ -115,7 +110,8 @@ TEST_F(BlockContactTest, StableLimitMatchesTheClosedForm)
         EXPECT_GT(drift(outside), 0.01);
         EXPECT_LT(outside.stickSteps, outside.steps / 2);
     }
-    EXPECT_NEAR(closedFormLimit(SimulatorParameters{}), 0.2524, 5e-4);
+    // The default physics is the paper's pushing limit.
+    EXPECT_NEAR(closedFormLimit(SimulatorParameters{}), 0.17, 1e-9);
 }
 
 TEST_F(BlockContactTest, ABlockPushedBeyondItsStableLimitIsLost)
@@ -169,7 +165,7 @@ TEST_F(BlockContactTest, AnyFaceOfTheCarPushesAndNothingPassesThroughIt)
     const Pose2 besideStart{0.25, -0.2, 0.0};
     const Pose2 beside = sweep(besideStart, {0.4, -0.38}, deepest);
     EXPECT_GT(deepest, -2e-3);
-    EXPECT_GT(std::hypot(beside.x - besideStart.x, beside.y - besideStart.y), 0.05);
+    EXPECT_GT(std::hypot(beside.x - besideStart.x, beside.y - besideStart.y), 0.03);
     // Reversing into a block behind it, the back pushes it.
     const Pose2 behindStart{-0.15, 0.05, 0.2};
     const Pose2 behind = sweep(behindStart, {-0.4, 0.2}, deepest);

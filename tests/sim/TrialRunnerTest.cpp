@@ -20,11 +20,14 @@ namespace
         return environment;
     }
 
-    /** The block touching the middle of the bumper of a car at \e car (rear axle 0.45 m behind its centre). */
+    /** The block touching the middle of the bumper of a car at \e car (rear axle 0.43 m behind its centre). */
     Pose2 blockAhead(const Pose2 &car)
     {
-        return offsetAlongHeading(car, 0.45);
+        return CarGeometry{}.blockOnBumper(car, 0.1);
     }
+
+    /** The planner's default push steering: the default physics' stable limit minus the 0.02 rad margin. */
+    constexpr double kPlannedPushSteering = 0.15;
 
     /** A block pushed by a car along \e plan: it starts on the bumper and its goal is on the bumper at the end. */
     Block pushedBlock(const Trajectory &plan)
@@ -61,8 +64,8 @@ TEST_F(TrialRunnerTest, StraightPushDeliversTheBlock)
 
 TEST_F(TrialRunnerTest, BlockPushedAlongATurnTighterThanStableIsLost)
 {
-    // A "push" planned with the free profile's turns (0.314 rad, beyond the 0.252 rad stable limit of the
-    // simulated contact) and tracked with the free library: the block slides off and misses its goal,
+    // A "push" planned with the free profile's turns (0.314 rad, beyond the 0.17 rad stable limit of the
+    // default physics) and tracked with the free library: the block slides off and misses its goal,
     // which is where a block rigidly attached to the bumper would have ended.
     const Trajectory plan = makePlan({0.0, 0.0, 0.0}, repeat(forward(), 2) + repeat(forward(0.314), 8));
     const TrialRunner runner({plan}, {pushedBlock(plan)}, openWorkspace());
@@ -73,9 +76,9 @@ TEST_F(TrialRunnerTest, BlockPushedAlongATurnTighterThanStableIsLost)
     // The car itself tracked its plan: only the block was lost.
     EXPECT_LT(distanceXY(metrics.finalCarPoses[0], plan.back().pose), 0.05);
 
-    // The same turns at the push limit keep it.
-    const Trajectory gentle =
-        makePlan({0.0, 0.0, 0.0}, repeat(forward(0.0, Phase::Push), 2) + repeat(forward(0.17, Phase::Push), 8));
+    // The same turns at the planned push steering keep it.
+    const Trajectory gentle = makePlan(
+        {0.0, 0.0, 0.0}, repeat(forward(0.0, Phase::Push), 2) + repeat(forward(kPlannedPushSteering, Phase::Push), 8));
     const TrialMetrics kept = TrialRunner({gentle}, {pushedBlock(gentle)}, openWorkspace()).run();
     EXPECT_TRUE(kept.success);
     EXPECT_LT(kept.blockErrors[0], 0.03);
@@ -97,10 +100,11 @@ TEST_F(TrialRunnerTest, CarCarOverlapEndsTheTrialAsACollision)
     EXPECT_FALSE(metrics.timeout);
     EXPECT_EQ(metrics.firstCollision.carA, 0);
     EXPECT_EQ(metrics.firstCollision.carB, 1);
-    // The bodies (0.48 m long) touch when the rear axles are 0.40 + 0.40 m apart: at t = (3 - 0.8) / 0.8 s.
-    EXPECT_NEAR(metrics.firstCollision.time, 2.2 / 0.8, 0.06);
+    // The bodies (bumpers 0.38 m ahead of the rear axles) touch when the axles are 0.76 m apart: at
+    // t = (3 - 0.76) / 0.8 s.
+    EXPECT_NEAR(metrics.firstCollision.time, 2.24 / 0.8, 0.06);
     EXPECT_NEAR(metrics.duration, metrics.firstCollision.time, 0.06);
-    EXPECT_NEAR(metrics.minDistance, 0.8, 0.03);
+    EXPECT_NEAR(metrics.minDistance, 0.76, 0.03);
 }
 
 TEST_F(TrialRunnerTest, MetricsMatchAHandComputedTwoRobotScenario)
@@ -134,8 +138,9 @@ TEST_F(TrialRunnerTest, KeepsTrackingWithPerturbedStartsAndActuationError)
         makePlan({0.0, 0.0, 0.0}, repeat(forward(), 2) + repeat(forward(0.314), 6) + repeat(forward(), 2) +
                                       repeat(forward(-0.314), 6) + repeat(forward(), 3));
     const Trajectory push =
-        makePlan({0.0, 0.0, 0.0}, repeat(forward(0.0, Phase::Push), 2) + repeat(forward(0.17, Phase::Push), 6) +
-                                      repeat(forward(-0.17, Phase::Push), 6) + repeat(forward(0.0, Phase::Push), 3));
+        makePlan({0.0, 0.0, 0.0},
+                 repeat(forward(0.0, Phase::Push), 2) + repeat(forward(kPlannedPushSteering, Phase::Push), 6) +
+                     repeat(forward(-kPlannedPushSteering, Phase::Push), 6) + repeat(forward(0.0, Phase::Push), 3));
     TrialOptions options;
     ActuationError error;
     error.speedGain = 0.9;

@@ -9,9 +9,11 @@ using ompl_pushr::StablePushing;
 
 namespace
 {
+    /** PuSHR's limit_surface configuration (bumper 0.07 m ahead of the front axle), whose values
+        docs/stable-pushing.md tabulates, with the given friction. */
     StablePushing withFriction(double mu, StablePushing::Model model = StablePushing::Model::LimitSurface)
     {
-        StablePushing::Parameters parameters;
+        StablePushing::Parameters parameters = StablePushing::mushrSandpaperBumper();
         parameters.bumperFriction = mu;
         parameters.model = model;
         return StablePushing(parameters);
@@ -101,11 +103,36 @@ TEST(StablePushing, SandpaperBumperGivesPointFifteenRadian)
     EXPECT_NEAR(pushing.steeringLimit(), 0.150, 0.0005);
 }
 
-TEST(StablePushing, DefaultReproducesThePapersPushingLimit)
+TEST(StablePushing, LimitSurfaceConfigurationAtPointTwoFourThreeGivesThePapersLimit)
 {
-    const StablePushing pushing;
+    const StablePushing pushing = withFriction(0.243);
     EXPECT_NEAR(pushing.minimumTurningRadius(), 1.687, 0.001);
     EXPECT_NEAR(pushing.steeringLimit(), 0.170, 0.0005);
+}
+
+TEST(StablePushing, DefaultContactGivesThePapersLimitForTheMushrBody)
+{
+    // The default ContactModel is defined by this: 0.17 rad for CarGeometry's body and the 0.1 m cube.
+    const StablePushing pushing;
+    EXPECT_NEAR(pushing.steeringLimit(), ompl_pushr::kPaperPushSteeringLimit, 1e-12);
+    EXPECT_NEAR(pushing.minimumTurningRadius(), 0.29 / std::tan(0.17), 1e-9);
+    EXPECT_NEAR(ompl_pushr::paperBumperFriction(), 0.2545, 5e-5);
+    EXPECT_NEAR(StablePushing::frictionForSteeringLimit({}, 0.17), ompl_pushr::paperBumperFriction(), 1e-12);
+    const StablePushing fromParts(StablePushing::forCar({}, {}, 0.1));
+    EXPECT_DOUBLE_EQ(fromParts.steeringLimit(), pushing.steeringLimit());
+}
+
+TEST(StablePushing, FrictionInversionRoundTripsAndRefusesWhatTheContactWidthForbids)
+{
+    for (double steering : {0.05, 0.1, 0.15, 0.2, 0.3})
+    {
+        StablePushing::Parameters parameters = StablePushing::forCar({}, {}, 0.1);
+        parameters.bumperFriction = StablePushing::frictionForSteeringLimit(parameters, steering);
+        EXPECT_NEAR(StablePushing(parameters).steeringLimit(), steering, 1e-12);
+    }
+    StablePushing::Parameters narrow = StablePushing::forCar({}, {}, 0.1);
+    narrow.contactHalfWidth = 0.005;  // the line of action caps the curvature whatever the friction
+    EXPECT_THROW(StablePushing::frictionForSteeringLimit(narrow, 0.3), std::invalid_argument);
 }
 
 TEST(StablePushing, FrictionPointThreeGivesPointTwoOneRadian)
@@ -115,9 +142,16 @@ TEST(StablePushing, FrictionPointThreeGivesPointTwoOneRadian)
     EXPECT_NEAR(pushing.steeringLimit(), 0.209, 0.0005);
 }
 
-TEST(StablePushing, GeometryOfMushr)
+TEST(StablePushing, MushrBodyPutsTheBumperAtItsMeasuredFront)
 {
     const StablePushing pushing;
+    EXPECT_NEAR(pushing.contactToRearAxle(), 0.38, 1e-12);
+    EXPECT_NEAR(pushing.centreToRearAxle(), 0.43, 1e-12);
+}
+
+TEST(StablePushing, GeometryOfTheLimitSurfaceConfiguration)
+{
+    const StablePushing pushing = withFriction(0.243);
     EXPECT_DOUBLE_EQ(pushing.centreToContact(), 0.05);
     EXPECT_NEAR(pushing.centreToRearAxle(), 0.41, 1e-12);
     EXPECT_NEAR(pushing.contactToRearAxle(), 0.36, 1e-12);
@@ -136,7 +170,7 @@ TEST(StablePushing, StableConstructionGivesThePapersOnePointSixMetres)
 
 TEST(StablePushing, HighFrictionIsLimitedByTheCarWhenAsked)
 {
-    StablePushing::Parameters parameters;
+    StablePushing::Parameters parameters = StablePushing::mushrSandpaperBumper();
     parameters.bumperFriction = 0.6;
     const StablePushing unlimited(parameters);
     EXPECT_NEAR(unlimited.minimumTurningRadius(), 0.683, 0.001);
@@ -170,7 +204,8 @@ TEST(StablePushing, OverrideWinsOverThePhysics)
 TEST(StablePushing, NarrowContactIsLimitedByTheLineOfAction)
 {
     // With a 1 cm contact, the force line must cross a narrow edge: (c^2 + D d) / b dominates D / mu.
-    StablePushing::Parameters parameters;
+    StablePushing::Parameters parameters = StablePushing::mushrSandpaperBumper();
+    parameters.bumperFriction = 0.243;
     parameters.contactHalfWidth = 0.01;
     const StablePushing pushing(parameters);
     const double c = pushing.limitSurfaceRadius();

@@ -108,13 +108,13 @@ TEST(FootprintValidityChecker, CheckersShareABackendWithDifferentFootprints)
     const CollisionBackendPtr backend = makeCollisionBackend(CollisionBackendType::Sat2D, environment);
     const FootprintValidityChecker free(si, backend, Footprint::mushrCar());
     const FootprintValidityChecker carrying(si, backend, Footprint::mushrCarrying());
-    // The block's near face is at x = 1.95: the free bumper (0.40 m) stops 2 cm short of it, the carried
-    // block (0.50 m) is 8 cm into it.
+    // The block's near face is at x = 1.95: the padded free footprint (0.40 m) stops 2 cm short of it, the
+    // carrying footprint (0.53 m: bumper 0.38 + standoff 0.03 + block 0.1 + padding 0.02) is 11 cm into it.
     const Pose2 pose{1.53, 3.0, 0.0};
     EXPECT_TRUE(free.isValid(pose));
     EXPECT_FALSE(carrying.isValid(pose));
     EXPECT_NEAR(free.clearance(pose), 0.02, 1e-12);
-    EXPECT_NEAR(carrying.clearance(pose), -0.08, 1e-12);
+    EXPECT_NEAR(carrying.clearance(pose), -0.11, 1e-12);
     EXPECT_EQ(free.getBackend(), carrying.getBackend());
 }
 

@@ -9,12 +9,4 @@ namespace ompl_pushr
     {
         return std::hypot(std::max(front, back), halfWidth);
     }
-
-    OrientedBox Footprint::at(const Pose2 &pose) const
-    {
-        // The rectangle's centre sits (front - back) / 2 ahead of the rear axle.
-        const double centerOffset = 0.5 * (front - back);
-        return {pose.x + centerOffset * std::cos(pose.yaw), pose.y + centerOffset * std::sin(pose.yaw), pose.yaw,
-                0.5 * (front + back), halfWidth};
-    }
 }  // namespace ompl_pushr

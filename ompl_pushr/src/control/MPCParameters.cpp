@@ -1,5 +1,6 @@
 #include "ompl_pushr/control/MPCParameters.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -46,15 +47,6 @@ namespace ompl_pushr
                         value);
             }
 
-            void footprint(const Footprint &footprint, const char *front, const char *back, const char *halfWidth)
-            {
-                require(std::isfinite(footprint.front), front, "must be finite", footprint.front);
-                require(std::isfinite(footprint.back), back, "must be finite", footprint.back);
-                require(footprint.front + footprint.back > 0.0, front, "front + back must be positive",
-                        footprint.front);
-                positive(footprint.halfWidth, halfWidth);
-            }
-
             const std::optional<MPCParameterProblem> &problem() const { return problem_; }
 
         private:
@@ -77,7 +69,8 @@ namespace ompl_pushr
     std::optional<MPCParameterProblem> MPCParameters::findProblem() const
     {
         ProblemFinder check;
-        check.positive(wheelbase, "wheelbase");
+        check.positive(physics.car.wheelbase, "physics.car.wheelbase");
+        check.positive(blockSize, "block_size");
         check.positive(speed, "speed");
 
         check.require(rolloutCount >= 2, "rollout_count", "must be at least 2 (the stop and the straight sequence)",
@@ -113,9 +106,13 @@ namespace ompl_pushr
         check.positive(goalTolerance, "goal_tolerance");
         check.positive(gearSwitchTolerance, "gear_switch_tolerance");
 
-        check.footprint(footprint, "footprint.front", "footprint.back", "footprint.half_width");
-        check.footprint(pushFootprint, "push_footprint.front", "push_footprint.back", "push_footprint.half_width");
+        check.positive(physics.contact.bumperFriction, "physics.bumper_friction");
         return check.problem();
+    }
+
+    double MPCParameters::pushSteering() const
+    {
+        return std::min(pushSteeringLimit, physics.stableSteeringLimit(blockSize));
     }
 
     void MPCParameters::validate() const

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -66,7 +67,6 @@ namespace ompl_pushr
         {
             const TrajectoryPoint &a = trajectory[i];
             const TrajectoryPoint &b = trajectory[i + 1];
-            const double turn = angleDifference(b.pose.yaw, a.pose.yaw);
             const double chord = distanceXY(a.pose, b.pose);
             Direction direction = a.direction;
             if (direction == Direction::Stopped && chord > kNoMotion)
@@ -77,12 +77,13 @@ namespace ompl_pushr
                 warnedMovingWait = true;
                 direction = Direction::Forward;
             }
-            // A chord of an arc with turn w is arcLength * sin(w/2) / (w/2).
-            const double halfTurn = 0.5 * std::fabs(turn);
-            const double motionLength = halfTurn < 1e-9 ? chord : chord * halfTurn / std::sin(halfTurn);
+            const int gear = direction == Direction::Reverse ? -1 : 1;
+            // The plan's own motion; a step that is none (a malformed plan) is followed as a straight blend.
+            const std::optional<ArcMotion> arc =
+                direction == Direction::Stopped ? std::nullopt : reconstructArc(a.pose, b.pose, gear > 0, 1e-6);
+            const double motionLength = arc ? std::fabs(arc->length) : chord;
             if (direction != Direction::Stopped && motionLength > kNoMotion)
             {
-                const int gear = direction == Direction::Reverse ? -1 : 1;
                 if (runGear != 0 && gear != runGear)
                 {
                     runs_.push_back({runFirst, samples_.size() - 1, runGear});
@@ -90,15 +91,14 @@ namespace ompl_pushr
                     standAt(arcLength, a.time, a.time);
                 }
                 runGear = gear;
-                const double signedLength = gear * motionLength;
-                const double curvature = turn / signedLength;
                 const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(motionLength / sampleSpacing)));
                 for (std::size_t k = 1; k <= pieces; ++k)
                 {
                     const double fraction = static_cast<double>(k) / static_cast<double>(pieces);
                     // The last sample is the plan's own point, so the samples pass through every point.
-                    const Pose2 pose =
-                        k == pieces ? b.pose : advanceAlongArc(a.pose, curvature, fraction * signedLength);
+                    const Pose2 pose = k == pieces ? b.pose
+                                       : arc       ? poseAlongArc(a.pose, *arc, fraction)
+                                                   : blendPoses(a.pose, b.pose, fraction);
                     addSample(pose, arcLength + fraction * motionLength, a.phase);
                 }
                 arcLength += motionLength;

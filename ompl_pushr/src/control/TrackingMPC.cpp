@@ -30,25 +30,6 @@ namespace ompl_pushr
                                             " library was not made from these parameters");
         }
 
-        /** The footprint box at a pose given by position and heading cosine/sine (no trigonometry). */
-        BoxFrame footprintFrame(const Footprint &footprint, double x, double y, double cosYaw, double sinYaw,
-                                double boundingRadius)
-        {
-            const double centerOffset = 0.5 * (footprint.front - footprint.back);
-            return {x + centerOffset * cosYaw,
-                    y + centerOffset * sinYaw,
-                    cosYaw,
-                    sinYaw,
-                    0.5 * (footprint.front + footprint.back),
-                    footprint.halfWidth,
-                    boundingRadius};
-        }
-
-        double boxBoundingRadius(const Footprint &footprint)
-        {
-            const double halfLength = 0.5 * (footprint.front + footprint.back);
-            return std::sqrt(halfLength * halfLength + footprint.halfWidth * footprint.halfWidth);
-        }
     }  // namespace
 
     const char *toString(TrackingState state)
@@ -75,7 +56,7 @@ namespace ompl_pushr
         library.steeringBlocks = parameters.steeringBlocks;
         library.steeringLimit = parameters.steeringLimit(pushing);
         library.speed = parameters.speed;
-        library.wheelbase = parameters.wheelbase;
+        library.wheelbase = parameters.physics.car.wheelbase;
         return library;
     }
 
@@ -208,8 +189,7 @@ namespace ompl_pushr
         for (std::size_t i = progress_; i <= referenceIndex && !pushing; ++i)
             pushing = path_.sample(i).phase == Phase::Push;
         const ControlLibrary &library = pushing ? *pushLibrary_ : *freeLibrary_;
-        const Footprint &footprint = pushing ? parameters_.pushFootprint : parameters_.footprint;
-        const double footprintRadius = boxBoundingRadius(footprint);
+        const Footprint footprint = parameters_.footprint(pushing);
 
         // The rollouts reach at most v N dt; beyond that (and the reference) the plan is irrelevant.
         const double reach = std::max(parameters_.lookAheadDistance, parameters_.speed * steps * dt);
@@ -300,7 +280,7 @@ namespace ompl_pushr
                     // Left unnormalised here (lastRolloutPose() normalises): only x and y enter the cost.
                     const double yaw = pose.yaw + gear * local.yaw;
                     if (feasibleSteps == steps &&
-                        !isFeasible(footprintFrame(footprint, x, y, stepCos, stepSin, footprintRadius), {x, y, yaw}))
+                        !isFeasible(makeBoxFrame(footprint, x, y, stepCos, stepSin), {x, y, yaw}))
                         feasibleSteps = j;
                     double lateral, arc;
                     project(x, y, lateral, arc);

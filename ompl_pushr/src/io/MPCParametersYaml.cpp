@@ -79,25 +79,6 @@ namespace ompl_pushr
                 fail(key, "must be path or reference_line", node);
             }
 
-            void footprint(const YAML::Node &node, const std::string &key, Footprint &out) const
-            {
-                if (!node.IsMap())
-                    fail(key, "must be a map {front, back, half_width}", node);
-                for (const auto &item : node)
-                {
-                    const std::string name = item.first.as<std::string>();
-                    const std::string path = key + "." + name;
-                    if (name == "front")
-                        out.front = number(item.second, path);
-                    else if (name == "back")
-                        out.back = number(item.second, path);
-                    else if (name == "half_width")
-                        out.halfWidth = number(item.second, path);
-                    else
-                        fail(path, "is not a footprint key (front, back, half_width)", item.second);
-                }
-            }
-
             [[noreturn]] void fail(const std::string &key, const std::string &problem, const YAML::Node &node) const
             {
                 throw InputError(source_, key, problem, quoted(node));
@@ -126,7 +107,6 @@ namespace ompl_pushr
                     t[key] = [member](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
                     { p.*member = r.count(n, k); };
                 };
-                real("wheelbase", &MPCParameters::wheelbase);
                 real("speed", &MPCParameters::speed);
                 whole("rollout_count", &MPCParameters::rolloutCount);
                 whole("horizon_steps", &MPCParameters::horizonSteps);
@@ -148,10 +128,6 @@ namespace ompl_pushr
                 real("timing_offset", &MPCParameters::timingOffset);
                 real("goal_tolerance", &MPCParameters::goalTolerance);
                 real("gear_switch_tolerance", &MPCParameters::gearSwitchTolerance);
-                t["footprint"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
-                { r.footprint(n, k, p.footprint); };
-                t["push_footprint"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
-                { r.footprint(n, k, p.pushFootprint); };
                 t["avoid_obstacles"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
                 { p.avoidObstacles = r.flag(n, k); };
                 return t;
@@ -218,12 +194,6 @@ namespace ompl_pushr
     {
         std::ostringstream out;
         auto line = [&out](const char *key, const std::string &value) { out << key << ": " << value << "\n"; };
-        auto footprint = [](const Footprint &f)
-        {
-            return "{front: " + formatNumber(f.front) + ", back: " + formatNumber(f.back) +
-                   ", half_width: " + formatNumber(f.halfWidth) + "}";
-        };
-        line("wheelbase", formatNumber(p.wheelbase));
         line("speed", formatNumber(p.speed));
         line("rollout_count", std::to_string(p.rolloutCount));
         line("horizon_steps", std::to_string(p.horizonSteps));
@@ -244,8 +214,6 @@ namespace ompl_pushr
         line("timing_offset", formatNumber(p.timingOffset));
         line("goal_tolerance", formatNumber(p.goalTolerance));
         line("gear_switch_tolerance", formatNumber(p.gearSwitchTolerance));
-        line("footprint", footprint(p.footprint));
-        line("push_footprint", footprint(p.pushFootprint));
         line("avoid_obstacles", p.avoidObstacles ? "true" : "false");
         return out.str();
     }

@@ -158,10 +158,34 @@ namespace ompl_pushr
         const std::pair<const char *, SegmentKind> kSegmentKinds[] = {{"approach", SegmentKind::Approach},
                                                                       {"final-approach", SegmentKind::FinalApproach},
                                                                       {"push", SegmentKind::Push},
-                                                                      {"final-push", SegmentKind::FinalPush}};
+                                                                      {"final-push", SegmentKind::FinalPush},
+                                                                      {"release", SegmentKind::Release}};
         const std::pair<const char *, BoundsPolicy> kBoundsPolicies[] = {
             {"footprint-inside", BoundsPolicy::FootprintInside},
             {"reference-point-only", BoundsPolicy::ReferencePointOnly}};
+
+        const std::pair<const char *, SupportPressure> kSupports[] = {
+            {"uniform_disc", SupportPressure::UniformDisc}, {"uniform_square", SupportPressure::UniformSquare}};
+
+        /** The physics a plan states it was made for (version 2 on). */
+        void readPhysics(const Reader &reader, const json &physics, Plan &plan)
+        {
+            ContactModel &contact = plan.physics.contact;
+            contact.bumperFriction = reader.number(physics, "bumper_friction", "physics");
+            contact.floorFriction = reader.number(physics, "floor_friction", "physics");
+            if (!(contact.bumperFriction > 0.0) || !(contact.floorFriction > 0.0))
+                reader.fail("physics", "frictions must be positive", physics);
+            contact.pressure = reader.choice(physics, "support", "physics", kSupports);
+            const auto &steering = reader.array(physics, "push_steering_rad", "physics");
+            for (std::size_t b = 0; b < steering.size(); ++b)
+            {
+                if (!steering[b].is_number() || !(steering[b].get<double>() > 0.0) ||
+                    !(steering[b].get<double>() < 0.5 * M_PI))
+                    reader.fail(Reader::index("physics.push_steering_rad", b), "must lie in (0, pi/2) rad",
+                                steering[b]);
+                plan.pushSteering.push_back(steering[b].get<double>());
+            }
+        }
 
         Trajectory readTrajectory(const Reader &reader, const json &value, const std::string &path)
         {
@@ -326,6 +350,11 @@ namespace ompl_pushr
                 {"min_robot_distance_m", finiteOrNull(plan.minRobotDistance)},
                 {"assignment",
                  {{"source", plan.assignmentSource}, {"rounds", plan.rounds}, {"blocks_of_robot", plan.blocksOfRobot}}},
+                {"physics",
+                 {{"bumper_friction", plan.physics.contact.bumperFriction},
+                  {"floor_friction", plan.physics.contact.floorFriction},
+                  {"support", toString(plan.physics.contact.pressure)},
+                  {"push_steering_rad", plan.pushSteering}}},
                 {"robots", robots},
                 {"segments", segments}};
     }
@@ -365,6 +394,9 @@ namespace ompl_pushr
         for (std::size_t i = 0; i < blocksOfRobot.size(); ++i)
             plan.blocksOfRobot.push_back(
                 reader.integers(blocksOfRobot[i], Reader::index("assignment.blocks_of_robot", i)));
+
+        if (version.get<int>() >= 2)
+            readPhysics(reader, reader.field(document, "physics", ""), plan);
 
         const auto &robots = reader.array(document, "robots", "");
         for (std::size_t i = 0; i < robots.size(); ++i)

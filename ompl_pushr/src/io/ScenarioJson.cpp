@@ -28,6 +28,16 @@ namespace ompl_pushr
         return {{"min_x", bounds.minX}, {"min_y", bounds.minY}, {"max_x", bounds.maxX}, {"max_y", bounds.maxY}};
     }
 
+    nlohmann::json toJson(const PushingPhysics &physics, double blockSize)
+    {
+        const ContactModel &contact = physics.contact;
+        return {{"bumper_friction", contact.bumperFriction},
+                {"floor_friction", contact.floorFriction},
+                {"support", toString(contact.pressure)},
+                {"block_size", blockSize},
+                {"stable_push_steering_rad", physics.stableSteeringLimit(blockSize)}};
+    }
+
     nlohmann::json toJson(const Scenario &scenario)
     {
         nlohmann::json robots = nlohmann::json::array();
@@ -56,6 +66,8 @@ namespace ompl_pushr
         json["source"] = scenario.sourcePath;
         json["format"] = formatCode(scenario.format);
         json["bounds"] = toJson(scenario.bounds);
+        json["arena_margin"] = scenario.arenaMargin;
+        json["physics"] = toJson(scenario.physics, scenario.blocks.empty() ? 0.1 : scenario.blocks.front().size);
         json["scale"] = scenario.scale;
         json["randomness"] = {
             {"dx", scenario.randomness.dx}, {"dy", scenario.randomness.dy}, {"dyaw", scenario.randomness.dyaw}};

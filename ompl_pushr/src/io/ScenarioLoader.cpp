@@ -30,10 +30,14 @@ namespace ompl_pushr
         constexpr double kBoundsTolerance = 1e-9;
         /** Counts beyond this are typos, and looping up to them would be slow. */
         constexpr double kMaxCount = 1e6;
+        /** Walls farther out than this are no arena of a pushing problem. */
+        constexpr double kMaxArenaMargin = 10.0;
+        /** Coulomb coefficients above this are not friction between a bumper, a block and a floor. */
+        constexpr double kMaxFriction = 5.0;
 
-        const std::set<std::string> kHeaderKeys = {"num_agent",  "num_task",   "num_waypoint", "scale",
-                                                   "minx",       "miny",       "maxx",         "maxy",
-                                                   "randomness", "block_size", "obstacles"};
+        const std::set<std::string> kHeaderKeys = {
+            "num_agent", "num_task",   "num_waypoint", "scale",     "minx",         "miny",   "maxx",
+            "maxy",      "randomness", "block_size",   "obstacles", "arena_margin", "physics"};
 
         /** The key name if it is carK / taskK with K >= 1 written canonically, else nothing. */
         std::optional<std::size_t> numberedKey(const std::string &key, const std::string &prefix)
@@ -354,6 +358,47 @@ namespace ompl_pushr
                     blockSize_ = positiveNumber(size, "block_size");
                 if (const YAML::Node waypoints = root["num_waypoint"]; waypoints.IsDefined())
                     waypointCount_ = count(waypoints, "num_waypoint");
+                if (const YAML::Node margin = root["arena_margin"]; margin.IsDefined())
+                {
+                    scenario.arenaMargin = number(margin, "arena_margin");
+                    if (scenario.arenaMargin < 0.0 || scenario.arenaMargin > kMaxArenaMargin)
+                        fail("arena_margin", "must lie in [0, " + formatNumber(kMaxArenaMargin) + "] m",
+                             describeNode(margin));
+                }
+                if (const YAML::Node physics = root["physics"]; physics.IsDefined())
+                    readPhysics(physics, scenario.physics.contact);
+            }
+
+            /** The optional `physics:` map: the contact model's overrides. */
+            void readPhysics(const YAML::Node &physics, ContactModel &contact) const
+            {
+                if (!physics.IsMap())
+                    fail("physics", "expected a map {bumper_friction, floor_friction, support}", describeNode(physics));
+                warnUnknownMembers(physics, "physics", {"bumper_friction", "floor_friction", "support"});
+                if (const YAML::Node mu = physics["bumper_friction"]; mu.IsDefined())
+                {
+                    contact.bumperFriction = positiveNumber(mu, "physics.bumper_friction");
+                    if (contact.bumperFriction > kMaxFriction)
+                        fail("physics.bumper_friction", "must be at most " + formatNumber(kMaxFriction),
+                             describeNode(mu));
+                }
+                if (const YAML::Node mu = physics["floor_friction"]; mu.IsDefined())
+                {
+                    contact.floorFriction = positiveNumber(mu, "physics.floor_friction");
+                    if (contact.floorFriction > kMaxFriction)
+                        fail("physics.floor_friction", "must be at most " + formatNumber(kMaxFriction),
+                             describeNode(mu));
+                }
+                if (const YAML::Node support = physics["support"]; support.IsDefined())
+                {
+                    const std::string name = support.IsScalar() ? support.Scalar() : std::string();
+                    if (name == "uniform_disc")
+                        contact.pressure = SupportPressure::UniformDisc;
+                    else if (name == "uniform_square")
+                        contact.pressure = SupportPressure::UniformSquare;
+                    else
+                        fail("physics.support", "expected uniform_disc or uniform_square", describeNode(support));
+                }
             }
 
             /** Sorts the top-level keys into header keys, numbered cars and tasks, and unknown keys. */
@@ -593,7 +638,7 @@ namespace ompl_pushr
                         fail(origins_[j].goalKey, "block goal lies inside " + obstacle,
                              describeNode(origins_[j].goalNode));
                 }
-                const double carWidth = 2.0 * Footprint::mushrCar().halfWidth;
+                const double carWidth = 2.0 * Footprint::planning(scenario.physics.car).halfWidth;
                 const auto &robots = scenario.robots;
                 for (std::size_t k = 0; k < robots.size(); ++k)
                 {

@@ -44,7 +44,15 @@ namespace ompl_pushr
         out << "\n" << padded("format", kLabel) << formatName(scenario.format) << "\n";
         out << padded("workspace", kLabel) << "x [" << number(bounds.minX) << ", " << number(bounds.maxX) << "], y ["
             << number(bounds.minY) << ", " << number(bounds.maxY) << "] m (" << number(bounds.width()) << " x "
-            << number(bounds.height()) << " m)\n";
+            << number(bounds.height()) << " m), arena walls " << number(scenario.arenaMargin) << " m outside\n";
+        {
+            const double blockSize = scenario.blocks.empty() ? 0.1 : scenario.blocks.front().size;
+            const ContactModel &contact = scenario.physics.contact;
+            out << padded("physics", kLabel) << "bumper friction " << number(contact.bumperFriction)
+                << ", floor friction " << number(contact.floorFriction) << ", " << toString(contact.pressure)
+                << " support: stable push steering " << number(scenario.physics.stableSteeringLimit(blockSize))
+                << " rad\n";
+        }
         out << padded("scale", kLabel) << number(scenario.scale) << " (ECBS-TA cell " << number(1.0 / scenario.scale)
             << " m, CL-CBS step " << number(1.0 / scenario.scale) << " s)\n";
         out << padded("randomness", kLabel) << "dx " << number(scenario.randomness.dx) << " m, dy "

@@ -23,15 +23,12 @@ namespace ompl_pushr
 
         // Times on the plan clock are sums of step durations; points closer than this are one instant.
         constexpr double kSameInstant = 1e-9;
+        // A push steering below this (a turning radius above 29 m) cannot line a block up with its goal.
+        constexpr double kMinPushSteering = 0.01;
 
         double secondsSince(Clock::time_point start)
         {
             return std::chrono::duration<double>(Clock::now() - start).count();
-        }
-
-        OrientedBox blockBox(const Pose2 &pose, double size)
-        {
-            return {pose.x, pose.y, pose.yaw, 0.5 * size, 0.5 * size};
         }
 
         bool samePose(const Pose2 &a, const Pose2 &b)
@@ -87,8 +84,9 @@ namespace ompl_pushr
             trajectory.push_back(last);
         }
 
-        /** The straight drive of every moving robot from its start to its goal, in steps of the problem's
-            step length (the last one shorter), all at the same speed and starting together. */
+        /** The straight drive of every moving robot from its start to its goal, forwards or (when the goal
+            lies behind) in reverse, in steps of the problem's step length (the last one shorter), all at the
+            same speed and starting together. */
         SegmentResult straightSegment(const SegmentRequest &request)
         {
             const MultiRobotProblem &problem = request.problem;
@@ -105,11 +103,17 @@ namespace ompl_pushr
                     result.trajectories.push_back(waitingTrajectory(problem.starts[i], result.duration));
                     continue;
                 }
-                const double length = distanceXY(problem.starts[i], problem.goals[i]);
+                const Pose2 &start = problem.starts[i];
+                const double length = distanceXY(start, problem.goals[i]);
+                const bool reverse = std::cos(start.yaw) * (problem.goals[i].x - start.x) +
+                                         std::sin(start.yaw) * (problem.goals[i].y - start.y) <
+                                     0.0;
+                const Direction gear = reverse ? Direction::Reverse : Direction::Forward;
                 Trajectory trajectory;
                 for (double travelled = 0.0; travelled < length - 1e-9; travelled += problem.stepLength())
-                    trajectory.push_back({travelled / problem.speed, offsetAlongHeading(problem.starts[i], travelled),
-                                          Direction::Forward, Phase::Wait});
+                    trajectory.push_back({travelled / problem.speed,
+                                          offsetAlongHeading(start, reverse ? -travelled : travelled), gear,
+                                          Phase::Wait});
                 trajectory.push_back({length / problem.speed, problem.goals[i], Direction::Stopped, Phase::Wait});
                 padTo(trajectory, result.duration);
                 result.trajectories.push_back(std::move(trajectory));
@@ -363,11 +367,6 @@ namespace ompl_pushr
         return rounds;
     }
 
-    Pose2 contactPose(const Pose2 &blockPose, double blockSize, const Footprint &footprint, double gap)
-    {
-        return offsetAlongHeading(blockPose, -(footprint.front + 0.5 * blockSize + gap));
-    }
-
     PushrPlanner::PushrPlanner(PushrPlannerParameters parameters) : parameters_(std::move(parameters)) {}
 
     Plan PushrPlanner::plan(const Scenario &scenario) const
@@ -426,6 +425,23 @@ namespace ompl_pushr
         std::string roundsProblem;
         if (!validRounds(plan.rounds, n, scenario.blockCount(), roundsProblem))
             return finish(PlanningStatus::Infeasible, "unusable task assignment: " + roundsProblem);
+        // Pushes are planned below the stable-pushing limit by the control margin.
+        plan.physics = scenario.physics;
+        for (const Block &block : scenario.blocks)
+        {
+            const double stable = scenario.physics.stableSteeringLimit(block.size);
+            plan.pushSteering.push_back(stable - p.pushSteeringMargin);
+            if (plan.pushSteering.back() < kMinPushSteering)
+            {
+                char reason[200];
+                std::snprintf(reason, sizeof reason,
+                              "%s: the stable push steering %.4f rad minus the control margin %.4f rad leaves no "
+                              "turn to push with (bumper friction %.3f)",
+                              block.name.c_str(), stable, p.pushSteeringMargin,
+                              scenario.physics.contact.bumperFriction);
+                return finish(PlanningStatus::Infeasible, reason);
+            }
+        }
         plan.blocksOfRobot.assign(n, {});
         for (const auto &round : plan.rounds)
             for (std::size_t i = 0; i < n; ++i)
@@ -443,18 +459,17 @@ namespace ompl_pushr
         for (std::size_t i = 0; i < n; ++i)
             plan.trajectories[i].push_back({0.0, robotPoses[i], Direction::Stopped, Phase::Wait});
 
+        const CarGeometry &car = scenario.physics.car;
         MultiRobotProblem base;
         base.environment = scenario.staticEnvironment();
-        base.environment.boundsPolicy = p.boundsPolicy;
-        base.environment.boundsMargin = p.boundsMargin;
         base.speed = p.speed;
         base.stepDuration = p.stepDuration > 0.0 ? p.stepDuration : 1.0 / scenario.scale;
 
         RobotModel freeModel;
-        freeModel.wheelbase = p.wheelbase;
+        freeModel.wheelbase = car.wheelbase;
         freeModel.maxSteering = p.approachSteeringLimit;
         freeModel.allowReverse = false;
-        freeModel.footprint = p.carFootprint;
+        freeModel.footprint = Footprint::planning(car);
         RobotModel backOffModel = freeModel;
         backOffModel.maxSteering = p.backOffSteeringLimit;
         backOffModel.allowReverse = p.backOffReverse;
@@ -538,7 +553,7 @@ namespace ompl_pushr
                     const bool carried =
                         carrying && std::find(taskOf.begin(), taskOf.end(), static_cast<int>(b)) != taskOf.end();
                     if (!carried)
-                        environment.boxObstacles.push_back(blockBox(blockPoses[b], scenario.blocks[b].size));
+                        environment.boxObstacles.push_back(OrientedBox::square(blockPoses[b], scenario.blocks[b].size));
                 }
                 return environment;
             };
@@ -560,10 +575,9 @@ namespace ompl_pushr
                     if (taskOf[i] >= 0 && carrying)
                     {
                         const Block &block = scenario.blocks[taskOf[i]];
-                        model.maxSteering = p.pushSteeringLimit;
+                        model.maxSteering = plan.pushSteering[taskOf[i]];
                         model.allowReverse = false;
-                        model.footprint = Footprint::mushrCarrying(block.size);
-                        model.footprint.front = p.carFootprint.front + block.size + p.contactGap;
+                        model.footprint = Footprint::carrying(block.size, car);
                     }
                     segment.problem.robots.push_back(model);
                 }
@@ -581,7 +595,7 @@ namespace ompl_pushr
                 const Block &block = scenario.blocks[taskOf[i]];
                 if (r > 0)
                     approach.problem.robots[i] = backOffModel;
-                contacts[i] = contactPose(blockPoses[taskOf[i]], block.size, p.carFootprint, p.contactGap);
+                contacts[i] = car.standoffPose(blockPoses[taskOf[i]], block.size);
             }
             if (r > 0 && p.backOffReverse)
                 approach.search = p.clcbsBackOff;
@@ -589,7 +603,7 @@ namespace ompl_pushr
             if (!runSegment(std::move(approach), false))
                 return finish(plan.status, plan.message);
 
-            // The straight final approach until the bumper is contactGap short of the block face.
+            // The straight final approach until the bumper stands pushStandoff() short of the block face.
             SegmentRequest finalApproach = request(SegmentKind::FinalApproach, Phase::Approach, false);
             for (std::size_t i = 0; i < n; ++i)
                 if (straights[i] > 0.0)
@@ -605,7 +619,7 @@ namespace ompl_pushr
                 if (taskOf[i] >= 0)
                 {
                     const Block &block = scenario.blocks[taskOf[i]];
-                    contacts[i] = contactPose(block.goal, block.size, p.carFootprint, p.contactGap);
+                    contacts[i] = car.contactPose(block.goal, block.size);
                 }
             }
             straights = selectPreGoals(push, contacts, p, p.clcbs, total);
@@ -622,6 +636,28 @@ namespace ompl_pushr
             for (std::size_t i = 0; i < n; ++i)
                 if (taskOf[i] >= 0)
                     blockPoses[taskOf[i]] = scenario.blocks[taskOf[i]].goal;
+
+            // Release: the pushing cars back straight away from the blocks they delivered, so that the next
+            // segments start clear of them. The delivered blocks stay covered by their pushers' carrying
+            // footprints at the start; a release that is not free is skipped (the car stays on its block).
+            if (p.releaseDistance > 0.0)
+            {
+                SegmentRequest release = request(SegmentKind::Release, Phase::BackOff, true);
+                for (std::size_t i = 0; i < n; ++i)
+                    if (taskOf[i] >= 0)
+                    {
+                        release.problem.robots[i].allowReverse = true;
+                        setGoal(release, i, offsetAlongHeading(robotPoses[i], -p.releaseDistance));
+                    }
+                if (validatePlan(release.problem, straightSegment(release).trajectories, p.validation).valid)
+                {
+                    if (!runSegment(std::move(release), true))
+                        return finish(plan.status, plan.message);
+                }
+                else
+                    OMPL_INFORM("%s: round %u: the straight release is not free; the cars stay on their blocks",
+                                name_.c_str(), r + 1);
+            }
         }
 
         plan.makespan = clock;

@@ -25,21 +25,15 @@ namespace ompl_pushr
             return buffer;
         }
 
-        /** The pose a fraction \e fraction of the way along the single car motion from a to b. */
+        /** The pose a fraction \e fraction of the way along the single car motion from a to b (a blend
+            when the two poses are no car motion in the point's gear, which the plan checker reports). */
         Pose2 alongMotion(const TrajectoryPoint &a, const TrajectoryPoint &b, double fraction)
         {
             if (a.direction == Direction::Stopped)
                 return a.pose;
-            const double turn = angleDifference(b.pose.yaw, a.pose.yaw);
-            const double chord = distanceXY(a.pose, b.pose);
-            // A chord of an arc with turn w is arcLength * sin(w/2) / (w/2).
-            const double halfTurn = 0.5 * std::fabs(turn);
-            const double arcLength = halfTurn < 1e-9 ? chord : chord * halfTurn / std::sin(halfTurn);
-            const double signedLength = a.direction == Direction::Reverse ? -arcLength : arcLength;
-            if (arcLength < 1e-12)
-                return a.pose;
-            const double curvature = turn / signedLength;
-            return advanceAlongArc(a.pose, curvature, fraction * signedLength);
+            const std::optional<ArcMotion> arc =
+                reconstructArc(a.pose, b.pose, a.direction == Direction::Forward, 1e-6);
+            return arc ? poseAlongArc(a.pose, *arc, fraction) : blendPoses(a.pose, b.pose, fraction);
         }
     }  // namespace
 
@@ -55,6 +49,8 @@ namespace ompl_pushr
                 return "push";
             case SegmentKind::FinalPush:
                 return "final-push";
+            case SegmentKind::Release:
+                return "release";
         }
         return "unknown";
     }

@@ -12,6 +12,8 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
 
+#include "ompl_pushr/state_spaces/CarKinematics.h"
+
 namespace ompl_pushr
 {
     const char *toString(PlanViolationKind kind)
@@ -78,80 +80,11 @@ namespace ompl_pushr
             return transform;
         }
 
-        /** The motion between two poses read as one constant-curvature motion: heading change
-            \e turn, signed arc length \e signedLength (negative = reverse). The radius is
-            signedLength / turn, zero for a turn on the spot and infinite for a straight. */
-        struct ArcMotion
-        {
-            double turn{0.0};
-            double signedLength{0.0};
-            double radius{std::numeric_limits<double>::infinity()};
-        };
-
-        /** Rebuilds the single straight or circular arc from \e from to \e to, driven forwards
-            (\e forward) or backwards. In the start's frame an arc of heading change phi ends on the
-            ray at angle phi / 2 (chord property), at signed distance 2 sin(phi / 2) * radius; the
-            heading change is known modulo 2 pi, so phi and phi -/+ 2 pi are both candidates (the
-            latter drive the long way round in the other gear). None is returned when the end pose
-            is off every candidate ray or no candidate matches the gear. */
-        std::optional<ArcMotion> reconstructArc(const Pose2 &from, const Pose2 &to, bool forward, double tolerance)
-        {
-            const double c = std::cos(from.yaw);
-            const double s = std::sin(from.yaw);
-            const double dx = to.x - from.x;
-            const double dy = to.y - from.y;
-            const double localX = c * dx + s * dy;
-            const double localY = -s * dx + c * dy;
-            const double headingChange = angleDifference(to.yaw, from.yaw);
-            if (std::hypot(localX, localY) <= tolerance && std::abs(headingChange) <= tolerance)
-                return ArcMotion{};
-
-            std::optional<ArcMotion> best;
-            for (const double turn : {headingChange, headingChange - 2.0 * M_PI, headingChange + 2.0 * M_PI})
-            {
-                if (std::abs(turn) >= 2.0 * M_PI)
-                    continue;
-                const double half = 0.5 * turn;
-                const double offRay = -localX * std::sin(half) + localY * std::cos(half);
-                if (std::abs(offRay) > tolerance)
-                    continue;
-                const double alongRay = localX * std::cos(half) + localY * std::sin(half);
-                ArcMotion arc;
-                arc.turn = turn;
-                if (std::abs(std::sin(half)) < 1e-12)
-                    arc.signedLength = alongRay;
-                else
-                {
-                    // arc length = turn * radius and alongRay = 2 sin(turn / 2) * signed radius.
-                    arc.signedLength = turn * alongRay / (2.0 * std::sin(half));
-                    arc.radius = std::abs(alongRay) / (2.0 * std::abs(std::sin(half)));
-                }
-                const bool gearMatches = forward ? arc.signedLength >= -tolerance : arc.signedLength <= tolerance;
-                if (gearMatches && (!best || std::abs(arc.signedLength) < std::abs(best->signedLength)))
-                    best = arc;
-            }
-            return best;
-        }
-
         /** The pose a fraction \e u along a step; steps that are no car motion are blended linearly,
             so that their sweep is still checked for collisions. */
         Pose2 poseAlongStep(const Pose2 &from, const Pose2 &to, const std::optional<ArcMotion> &arc, double u)
         {
-            if (!arc)
-                return {from.x + u * (to.x - from.x), from.y + u * (to.y - from.y),
-                        normalizeAngle(from.yaw + u * angleDifference(to.yaw, from.yaw))};
-            double forwardOffset = u * arc->signedLength;
-            double sideOffset = 0.0;
-            if (std::abs(arc->turn) > 1e-12)
-            {
-                const double signedRadius = arc->signedLength / arc->turn;
-                forwardOffset = signedRadius * std::sin(u * arc->turn);
-                sideOffset = signedRadius * (1.0 - std::cos(u * arc->turn));
-            }
-            const double c = std::cos(from.yaw);
-            const double s = std::sin(from.yaw);
-            return {from.x + c * forwardOffset - s * sideOffset, from.y + s * forwardOffset + c * sideOffset,
-                    normalizeAngle(from.yaw + u * arc->turn)};
+            return arc ? poseAlongArc(from, *arc, u) : blendPoses(from, to, u);
         }
 
         /** One robot's plan prepared for queries: per step the rebuilt motion. */
@@ -443,17 +376,17 @@ namespace ompl_pushr
                                 (forward ? "forward" : "in reverse") + step);
                     else
                     {
-                        if (arc->radius < minRadius * (1.0 - 1e-9) - tolerance)
+                        if (arc->radius() < minRadius * (1.0 - 1e-9) - tolerance)
                             add(PlanViolationKind::TooTightTurn,
                                 robotAt(robot, a.time) +
-                                    format("arc radius %.4f m is below the minimum turning radius %.4f m", arc->radius,
-                                           minRadius) +
+                                    format("arc radius %.4f m is below the minimum turning radius %.4f m",
+                                           arc->radius(), minRadius) +
                                     step);
                         const double reach = problem_.speed * duration;
-                        if (std::abs(arc->signedLength) > reach * (1.0 + 1e-9) + tolerance)
+                        if (std::abs(arc->length) > reach * (1.0 + 1e-9) + tolerance)
                             add(PlanViolationKind::TooFast, robotAt(robot, a.time) +
                                                                 format("covers %.4f m in %.4f s but may cover %.4f m",
-                                                                       std::abs(arc->signedLength), duration, reach) +
+                                                                       std::abs(arc->length), duration, reach) +
                                                                 step);
                     }
                     checkSweep(robot, i, a, b, arc, outside, hit);

@@ -25,13 +25,14 @@ namespace ompl_pushr
         require(std::isfinite(parameters_.controlRate) && parameters_.controlRate > 0.0,
                 "controlRate must be finite and positive");
         require(parameters_.substeps >= 1, "substeps must be at least 1");
-        require(std::isfinite(parameters_.wheelbase) && parameters_.wheelbase > 0.0,
-                "wheelbase must be finite and positive");
-        const Footprint &body = parameters_.carBody;
-        require(std::isfinite(body.front) && std::isfinite(body.back) && body.front + body.back > 0.0 &&
-                    std::isfinite(body.halfWidth) && body.halfWidth > 0.0,
-                "carBody must be a finite box of positive size");
-        require(std::isfinite(parameters_.bumperFriction) && parameters_.bumperFriction >= 0.0,
+        const CarGeometry &car = parameters_.physics.car;
+        require(std::isfinite(car.wheelbase) && car.wheelbase > 0.0, "wheelbase must be finite and positive");
+        carBody_ = Footprint::body(car);
+        require(std::isfinite(carBody_.front) && std::isfinite(carBody_.back) && carBody_.length() > 0.0 &&
+                    std::isfinite(carBody_.halfWidth) && carBody_.halfWidth > 0.0,
+                "the car body must be a finite box of positive size");
+        const ContactModel &contact = parameters_.physics.contact;
+        require(std::isfinite(contact.bumperFriction) && contact.bumperFriction >= 0.0,
                 "bumperFriction must be finite and non-negative");
         require(std::isfinite(parameters_.contactTolerance) && parameters_.contactTolerance > 0.0,
                 "contactTolerance must be finite and positive");
@@ -53,10 +54,9 @@ namespace ompl_pushr
     {
         require(finitePose(pose), "block pose is not finite");
         require(std::isfinite(size) && size > 0.0, "block size must be finite and positive");
-        StablePushing::Parameters physics;
-        physics.blockSize = size;
-        physics.contactHalfWidth = 0.5 * size;
-        physics.pressure = parameters_.pressure;
+        StablePushing::Parameters physics =
+            StablePushing::forCar(parameters_.physics.car, parameters_.physics.contact, size);
+        physics.bumperFriction = 1.0;  // only c = m_max / f_max is needed, which friction does not change
         BlockBody block;
         block.pose = {pose.x, pose.y, normalizeAngle(pose.yaw)};
         block.size = size;
@@ -110,7 +110,7 @@ namespace ompl_pushr
         {
             pushBlocks(substepDuration_);
             for (Car &car : cars_)
-                car.pose = integrateControl(car.pose, car.applied, substepDuration_, parameters_.wheelbase);
+                car.pose = integrateControl(car.pose, car.applied, substepDuration_, parameters_.physics.car.wheelbase);
             ++substepCount_;
             checkCollisions();
             if (hasCollision() && parameters_.stopAtCollision)
@@ -129,7 +129,7 @@ namespace ompl_pushr
             for (std::size_t i = 0; i < cars_.size(); ++i)
             {
                 const Car &car = cars_[i];
-                const BoxFrame carFrame = makeBoxFrame(parameters_.carBody, car.pose);
+                const BoxFrame carFrame = makeBoxFrame(carBody_, car.pose);
                 const BoxFrame blockFrame = blockBox(j);
                 const double dx = carFrame.centerX - blockFrame.centerX;
                 const double dy = carFrame.centerY - blockFrame.centerY;
@@ -139,10 +139,10 @@ namespace ompl_pushr
                 const BlockContactManifold contact = findBlockContact(carFrame, blockFrame, tolerance);
                 if (contact.count == 0)
                     continue;
-                const double curvature = std::tan(car.applied.steering) / parameters_.wheelbase;
+                const double curvature = std::tan(car.applied.steering) / parameters_.physics.car.wheelbase;
                 const QuasistaticPush push = solveQuasistaticPush(
                     contact, block.pose.x, block.pose.y, carMotion(car.pose, car.applied.speed, curvature),
-                    parameters_.bumperFriction, block.limitSurfaceRadius, duration);
+                    parameters_.physics.contact.bumperFriction, block.limitSurfaceRadius, duration);
                 if (push.mode == PushMode::Unresolved)
                     ++unresolvedContacts_;
                 if (push.mode == PushMode::Free)
@@ -161,13 +161,12 @@ namespace ompl_pushr
             for (std::size_t b = a + 1; b < cars_.size(); ++b)
             {
                 minCarDistance_ = std::min(minCarDistance_, distanceXY(cars_[a].pose, cars_[b].pose));
-                if (!hasCollision() &&
-                    footprintsOverlap(parameters_.carBody, cars_[a].pose, parameters_.carBody, cars_[b].pose))
+                if (!hasCollision() && footprintsOverlap(carBody_, cars_[a].pose, carBody_, cars_[b].pose))
                     collision_ = {time(), static_cast<int>(a), static_cast<int>(b)};
             }
             if (hasCollision() || (obstacleBoxes_.empty() && obstacleCircles_.empty()))
                 continue;
-            const BoxFrame body = makeBoxFrame(parameters_.carBody, cars_[a].pose);
+            const BoxFrame body = makeBoxFrame(carBody_, cars_[a].pose);
             bool hit = false;
             for (const BoxFrame &box : obstacleBoxes_)
                 hit = hit || (!boundingCirclesDisjoint(body, box) && overlaps(body, box));

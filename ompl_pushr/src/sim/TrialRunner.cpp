@@ -40,6 +40,13 @@ namespace ompl_pushr
                 "timeLimit must be finite and non-negative");
         require(std::isfinite(options_.timeSlack) && options_.timeSlack >= 0.0,
                 "timeSlack must be finite and non-negative");
+        options_.simulator.physics = options_.physics;
+        options_.mpc.physics = options_.physics;
+        // The carrying footprint and the push steering cap must hold for the largest block.
+        if (!blocks_.empty())
+            options_.mpc.blockSize = std::max_element(blocks_.begin(), blocks_.end(),
+                                                      [](const Block &a, const Block &b) { return a.size < b.size; })
+                                         ->size;
         warnIfPushesCannotHold();
         freeLibrary_ = TrackingMPC::makeLibrary(options_.mpc, false);
         pushLibrary_ = TrackingMPC::makeLibrary(options_.mpc, true);
@@ -51,31 +58,19 @@ namespace ompl_pushr
 
     void TrialRunner::warnIfPushesCannotHold() const
     {
-        const SimulatorParameters &simulator = options_.simulator;
-        const double bumperToFrontAxle = simulator.carBody.front - simulator.wheelbase;
-        if (blocks_.empty() || !(bumperToFrontAxle >= 0.0))
-            return;
         double offset = 0.0;
         for (const ActuationError &error : options_.actuation)
             offset = std::max(offset, std::fabs(error.steeringOffset));
         for (const Block &block : blocks_)
         {
-            StablePushing::Parameters physics;
-            physics.bumperFriction = simulator.bumperFriction;
-            physics.blockSize = block.size;
-            physics.contactHalfWidth = 0.5 * block.size;
-            physics.wheelbase = simulator.wheelbase;
-            physics.bumperToFrontAxle = bumperToFrontAxle;
-            physics.pressure = simulator.pressure;
-            if (!(physics.bumperFriction > 0.0) || !(block.size > 0.0))
-                continue;
-            const double limit = StablePushing(physics).steeringLimit();
-            if (options_.mpc.pushSteeringLimit + offset >= limit)
+            const double limit = options_.physics.stableSteeringLimit(block.size);
+            const double applied = std::min(options_.mpc.pushSteeringLimit, limit) + offset;
+            if (applied > limit)
             {
                 OMPL_WARN(
-                    "TrialRunner: the MPC may steer %.3f rad while pushing (limit %.3f + offset %.3f), beyond "
-                    "the %.3f rad the simulated contact holds a %.2f m block at: blocks may be lost",
-                    options_.mpc.pushSteeringLimit + offset, options_.mpc.pushSteeringLimit, offset, limit, block.size);
+                    "TrialRunner: a steering offset of %.3f rad lets the pushing cars steer %.3f rad, beyond "
+                    "the %.3f rad that keeps a %.2f m block on the bumper: blocks may be lost",
+                    offset, applied, limit, block.size);
                 return;
             }
         }

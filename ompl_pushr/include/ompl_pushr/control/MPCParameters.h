@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ompl_pushr/state_spaces/CarKinematics.h"
+#include "ompl_pushr/state_spaces/PushingPhysics.h"
 #include "ompl_pushr/validity/Footprint.h"
 
 namespace ompl_pushr
@@ -39,10 +40,15 @@ namespace ompl_pushr
         (data/config/mpc.yaml is the bundled copy of these defaults). */
     struct MPCParameters
     {
-        /** \name Car */
+        /** \name Car and physics
+            Not read from the MPC's YAML: they are the scenario's (Scenario::physics), set by whoever runs the
+            MPC (TrialRunner, the hardware bridge), so that the MPC controls the car the plan was made for. */
         ///@{
-        /** \brief Rear axle to front axle, metres; the model the rollouts integrate (CarKinematics.h). */
-        double wheelbase{kMushrWheelbase};
+        /** \brief The car (its wheelbase is the model the rollouts integrate, its padded footprints the
+            feasibility boxes) and the contact (whose stable-pushing limit caps the push steering). */
+        PushingPhysics physics;
+        /** \brief Side of the blocks pushed, metres: sets the carrying footprint and the stable limit. */
+        double blockSize{0.1};
         /** \brief v: speed of every moving rollout, m/s. The plans are made at this speed, so the MPC
             cannot catch up a delay, only wait when ahead (as the original). */
         double speed{kPaperSpeedLimit};
@@ -67,14 +73,11 @@ namespace ompl_pushr
             0.066 rad of authority beyond the plans' 0.314 to correct errors on the tightest arcs, and the
             MuSHR servo reaches it (docs/original-pushr.md §6.2). */
         double freeSteeringLimit{0.38};
-        /** \brief Steering limit while pushing, rad. It must leave authority above the plans' push curvature
-            (the paper's stable-pushing limit 0.17 rad, which CL-CBS uses at full lock on every push arc) and
-            stay below the physical stable-pushing limit of the real contact (StablePushing; 0.252 rad in the
-            Simulator's default contact, about 0.37 rad for the paper's measured mu ~ 0.6). With 0.17 itself
-            a robot that drifts to the outside of a push arc can never return: on the shared scenarios the
-            blocks then end up to 0.10 m off (ex2: 86 % success against 100 % with 0.20; see
-            TrackingMPCTest.SteeringAuthorityBeyondThePlanLetsAPushArcBeReachedFromInside). 0.20 rad leaves
-            0.03 rad of authority and 0.05 rad of margin to the simulated limit for actuation offsets. */
+        /** \brief A cap on the steering while pushing, rad. The MPC never steers beyond the physics'
+            stable-pushing limit (physics.stableSteeringLimit(blockSize), 0.17 rad by default) whatever this
+            says: pushSteering() is the smaller of the two. The planner pushes at the stable limit minus a
+            control margin, so that a robot that drifts to the outside of a push arc keeps the authority to
+            come back (see TrackingMPCTest.SteeringAuthorityBeyondThePlanLetsAPushArcBeReachedFromInside). */
         double pushSteeringLimit{0.20};
         ///@}
 
@@ -124,17 +127,23 @@ namespace ompl_pushr
 
         /** \name Feasibility */
         ///@{
-        /** \brief Footprint a rollout must keep inside the workspace when not pushing (the planners' one). */
-        Footprint footprint{Footprint::mushrCar()};
-        /** \brief Footprint when pushing: the block on the bumper reaches further ahead. */
-        Footprint pushFootprint{Footprint::mushrCarrying()};
         /** \brief Whether rollouts that hit the Environment's static obstacles are infeasible too (not only
             those that leave the workspace). */
         bool avoidObstacles{true};
         ///@}
 
-        /** \brief The steering limit of a phase: pushSteeringLimit when pushing, else freeSteeringLimit. */
-        double steeringLimit(bool pushing) const { return pushing ? pushSteeringLimit : freeSteeringLimit; }
+        /** \brief The steering while pushing: pushSteeringLimit, never above the stable-pushing limit. */
+        double pushSteering() const;
+
+        /** \brief The steering limit of a phase: pushSteering() when pushing, else freeSteeringLimit. */
+        double steeringLimit(bool pushing) const { return pushing ? pushSteering() : freeSteeringLimit; }
+
+        /** \brief The box a rollout keeps inside the arena (and clear of obstacles) in a phase: the car's
+            planning footprint, or its carrying footprint while pushing (the planners' own). */
+        Footprint footprint(bool pushing) const
+        {
+            return pushing ? Footprint::carrying(blockSize, physics.car) : Footprint::planning(physics.car);
+        }
 
         /** \brief The first unusable value, or nothing when all are usable. */
         std::optional<MPCParameterProblem> findProblem() const;

@@ -13,7 +13,7 @@ namespace ompl_pushr
     /** \brief The plan file's "format" value; readPlanJson() accepts nothing else. */
     constexpr const char *kPlanJsonFormat = "ompl_pushr.plan";
     /** \brief The plan file's "version"; readers reject newer ones. */
-    constexpr int kPlanJsonVersion = 1;
+    constexpr int kPlanJsonVersion = 2;
 
     /** \brief A trajectory as [{"t", "x", "y", "yaw", "direction", "phase"}, ...] (seconds, metres,
         radians; direction "forward" | "reverse" | "stopped", phase "approach" | "push" | "backoff" |

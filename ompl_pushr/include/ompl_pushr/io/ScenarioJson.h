@@ -19,6 +19,10 @@ namespace ompl_pushr
         indices per robot, or null when ECBS-TA must assign). */
     nlohmann::json toJson(const Scenario &scenario);
 
+    /** \brief {"bumper_friction", "floor_friction", "support", "block_size", "stable_push_steering_rad"}: the
+        contact model and the stable-pushing limit it gives a block of side \e blockSize. */
+    nlohmann::json toJson(const PushingPhysics &physics, double blockSize);
+
     /** \brief {"message", "file", "key", "problem", "value"} of an input error. */
     nlohmann::json toJson(const InputError &error);
 }  // namespace ompl_pushr

@@ -73,10 +73,6 @@ namespace ompl_pushr
         per-car lists, or for format B task j to robot j mod n in file order (the original's baselines,
         docs/original-pushr.md §1.4). */
     std::vector<std::vector<int>> givenAssignmentRounds(const Scenario &scenario);
-
-    /** \brief Where the rear axle is when the bumper of a car with \e footprint is \e gap short of the face
-        of a block of side \e blockSize at \e blockPose, pushing along the pose's yaw. */
-    Pose2 contactPose(const Pose2 &blockPose, double blockSize, const Footprint &footprint, double gap);
 }  // namespace ompl_pushr
 
 #endif

@@ -5,8 +5,6 @@
 #include "ompl_pushr/multirobot/CLCBSParameters.h"
 #include "ompl_pushr/plan/PlanValidator.h"
 #include "ompl_pushr/state_spaces/CarKinematics.h"
-#include "ompl_pushr/validity/Environment.h"
-#include "ompl_pushr/validity/Footprint.h"
 
 namespace ompl_pushr
 {
@@ -14,37 +12,36 @@ namespace ompl_pushr
         original code's geometry (docs/original-pushr.md §3.6). */
     struct PushrPlannerParameters
     {
-        /** \name Car and profiles
-            The approach profile drives to the blocks, the push profile carries them, the back-off
-            profile leaves a delivered block in later rounds. */
+        /** \name Profiles
+            The car's geometry and the contact physics are the scenario's (Scenario::physics). The approach
+            profile drives to the blocks, the push profile carries them, the back-off profile leaves a
+            delivered block in later rounds. */
         ///@{
-        double wheelbase{kMushrWheelbase};
         /** \brief Speed of every plan, m/s (v_max). */
         double speed{kPaperSpeedLimit};
         /** \brief Seconds per CL-CBS step; 0 means 1 / scenario.scale, as the original. */
         double stepDuration{0.0};
-        /** \brief The car's footprint when it is not carrying a block. */
-        Footprint carFootprint{Footprint::mushrCar()};
         double approachSteeringLimit{kPaperFreeSteeringLimit};  ///< rad, phi_max when not pushing
-        double pushSteeringLimit{kPaperPushSteeringLimit};      ///< rad, the stable-pushing limit
         double backOffSteeringLimit{kPaperFreeSteeringLimit};   ///< rad
+        /** \brief The control margin, rad: pushes are planned at the stable-pushing limit of the scenario's
+            physics minus this, so that the MPC, which may steer up to the stable limit, keeps authority to
+            correct a car that drifts to the outside of a push arc (with the default physics: 0.17 - 0.02 =
+            0.15 rad, a turning radius of 1.92 m). */
+        double pushSteeringMargin{0.02};
         /** \brief Whether the approach of later rounds may reverse (the original's `backup` profile);
             the first approach and every push are forward only. */
         bool backOffReverse{true};
         ///@}
 
-        /** \name Geometry of contact and of the straight final stretches */
+        /** \name The straight final stretches
+            The approach ends with the bumper CarGeometry::pushStandoff() short of the block face, and the push
+            ends with the block on the bumper centred on its goal. */
         ///@{
-        /** \brief Gap left between bumper and block face when the approach ends (m). The rear axle then
-            sits carFootprint.front + size/2 + gap behind the block centre (0.45 m + gap for MuSHR, the
-            original's offset), so the free footprint never touches the block it is about to push; the
-            pushing footprint is lengthened by the same gap so that it always covers the block. */
-        double contactGap{0.01};
         /** \brief Length of the straight final approach and of the straight final push (m); CL-CBS plans
             to a pre-goal this far behind (docs/original-pushr.md §1.3). 0 disables the straights. */
         double finalStraightLength{0.5};
         /** \brief The shortest straight tried when the full one makes a robot's path much longer or
-            impossible (m): with the pushing radius of 1.69 m a goal against a wall may leave no room for
+            impossible (m): with the pushing radius of 1.9 m a goal against a wall may leave no room for
             0.5 m. Each robot alone tries finalStraightLength, minus finalStraightStep, ... down to this. */
         double minFinalStraightLength{0.1};
         /** \brief Decrement between the straight lengths tried (m). */
@@ -54,6 +51,9 @@ namespace ompl_pushr
         double straightSlack{2.0};
         /** \brief Wall-clock limit of one solo search of that choice, s. */
         double soloTimeLimit{1.0};
+        /** \brief How far a car backs straight away from the block it delivered (m), so that the following
+            segments start clear of it; 0 leaves the cars on their blocks. */
+        double releaseDistance{0.1};
         ///@}
 
         /** \name Search */
@@ -76,14 +76,6 @@ namespace ompl_pushr
         /** \brief Use the scenario's given assignment (format A; round robin over the robots for
             format B, as the original's baselines) instead of ECBS-TA. */
         bool useGivenAssignment{false};
-        ///@}
-
-        /** \name Workspace */
-        ///@{
-        BoundsPolicy boundsPolicy{BoundsPolicy::FootprintInside};
-        /** \brief How far the footprint may leave the workspace (m): the goals of the original put the
-            car body up to 0.1 m beyond the 4 x 6 m rectangle (docs/original-pushr.md §2.2). */
-        double boundsMargin{0.5};
         ///@}
 
         /** \brief Options of the plan validator run on every segment. */

@@ -9,21 +9,24 @@
 #include "ompl_pushr/multirobot/MultiRobotProblem.h"
 #include "ompl_pushr/plan/PlanValidator.h"
 #include "ompl_pushr/plan/Trajectory.h"
+#include "ompl_pushr/state_spaces/PushingPhysics.h"
 
 namespace ompl_pushr
 {
-    /** \brief What a plan segment does. Every round of PuSHR is four segments: Approach (from the last
+    /** \brief What a plan segment does. Every round of PuSHR is five segments: Approach (from the last
         round's poses, with a back-off in later rounds), FinalApproach (the straight last stretch to the
-        block), Push and FinalPush (the straight last stretch of the push). */
+        block), Push, FinalPush (the straight last stretch of the push) and Release (the pushing cars back
+        straight away from the blocks they delivered). */
     enum class SegmentKind
     {
         Approach,       ///< CL-CBS from the robots' poses to the pre-goals behind their blocks
         FinalApproach,  ///< straight from the pre-goal until the bumper meets the block
         Push,           ///< CL-CBS pushing the blocks to the pre-goals before their goals
-        FinalPush       ///< straight push onto the goal
+        FinalPush,      ///< straight push onto the goal
+        Release         ///< straight reverse away from the delivered block
     };
 
-    /** \brief "approach", "final-approach", "push" or "final-push". */
+    /** \brief "approach", "final-approach", "push", "final-push" or "release". */
     const char *toString(SegmentKind kind);
 
     /** \brief One synchronised piece of a plan. Every robot starts it at \e startTime (no robot begins
@@ -62,6 +65,12 @@ namespace ompl_pushr
         std::vector<std::vector<int>> rounds;
         /** \brief blocksOfRobot[i]: the blocks robot i pushes, in order. */
         std::vector<std::vector<int>> blocksOfRobot;
+
+        /** \brief The physics the plan was made for (the scenario's, possibly overridden on the command line). */
+        PushingPhysics physics;
+        /** \brief pushSteering[b]: the steering limit (rad) block b is pushed with: the stable-pushing limit of
+            \e physics for its size, minus the planner's control margin. */
+        std::vector<double> pushSteering;
 
         /** \brief One trajectory per robot on the common clock, from t = 0 to the makespan. */
         std::vector<Trajectory> trajectories;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ompl_pushr/state_spaces/Pose2.h"
+#include "ompl_pushr/state_spaces/PushingPhysics.h"
 #include "ompl_pushr/validity/Environment.h"
 
 namespace ompl_pushr
@@ -57,6 +58,10 @@ namespace ompl_pushr
         }
     }
 
+    /** \brief The default arena margin, metres: the paper's scenarios start cars on the workspace border
+        and deliver blocks to its corners, which needs up to half a car (0.45 m with the padding) beyond it. */
+    constexpr double kDefaultArenaMargin = 0.5;
+
     /** \brief A PuSHR rearrangement problem, independent of the file format it came from. Values are
         validated by the loaders: poses lie inside the bounds and yaws are normalised to [-pi, pi). */
     struct Scenario
@@ -75,16 +80,26 @@ namespace ompl_pushr
         double scale{2.0};
         StartPerturbation randomness;
         ScenarioFormat format{ScenarioFormat::Unspecified};
+        /** \brief The car and the contact everything is planned, controlled, checked and simulated with
+            (optional scenario keys `physics: {bumper_friction, floor_friction, support}`). */
+        PushingPhysics physics;
+        /** \brief How far the arena's walls stand outside the workspace rectangle, metres (optional key
+            `arena_margin`). Blocks and starts are defined in the workspace, but the paper's drop-off goals put
+            half a car beyond its edge (docs/original-pushr.md §2.2); cars must stay inside the arena, and the
+            simulator's walls are its edges. */
+        double arenaMargin{kDefaultArenaMargin};
 
         std::size_t robotCount() const { return robots.size(); }
         std::size_t blockCount() const { return blocks.size(); }
 
-        /** \brief The bounds and static obstacles, without the blocks (which move). Bounds policy and
-            margin keep Environment's defaults; callers that model the original set them. */
+        /** \brief The arena (the workspace grown by arenaMargin, in which every footprint must stay) and the
+            static obstacles, without the blocks (which move). */
         Environment staticEnvironment() const
         {
             Environment environment;
             environment.bounds = bounds;
+            environment.boundsPolicy = BoundsPolicy::FootprintInside;
+            environment.boundsMargin = arenaMargin;
             environment.boxObstacles = boxObstacles;
             environment.circleObstacles = circleObstacles;
             return environment;

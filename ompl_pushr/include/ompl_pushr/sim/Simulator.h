@@ -13,6 +13,7 @@
 
 #include "ompl_pushr/sim/BlockContact.h"
 #include "ompl_pushr/state_spaces/CarKinematics.h"
+#include "ompl_pushr/state_spaces/PushingPhysics.h"
 #include "ompl_pushr/state_spaces/StablePushing.h"
 #include "ompl_pushr/validity/Collision2D.h"
 #include "ompl_pushr/validity/Environment.h"
@@ -41,20 +42,10 @@ namespace ompl_pushr
         double controlRate{20.0};
         /** \brief Physics steps per control period (the car moves 4 mm per step at 0.4 m/s and 5 steps). */
         unsigned substeps{5};
-        double wheelbase{kMushrWheelbase};
-        /** \brief The car's rigid body, for car-car collisions and block contact. The default is the MuSHR
-            body (0.27 m wide, 0.08 m behind the rear axle; docs/original-pushr.md §6.2) with the bumper where the
-            planners put it, 0.40 m ahead of the rear axle, so that the contact geometry is the plans'. The
-            planners' own footprint (0.35 x 0.50 m) is padded around it. */
-        Footprint carBody{0.40, 0.08, 0.135};
-        /** \brief Car-block Coulomb friction. With the default geometry the stable-pushing limit is then
-            0.252 rad (StablePushing with D = 0.45 m): above the plans' 0.17 rad, so that tracking corrections
-            and actuation offsets keep the block, but far below the free-driving 0.314-0.38 rad, so that a
-            push planned or driven without the limit loses it. The paper measured mu ~ 0.6 (sandpaper); the
-            original's limit_surface used 0.214. */
-        double bumperFriction{0.4};
-        /** \brief Support pressure model of the blocks' limit surface (as StablePushing). */
-        StablePushing::PressureModel pressure{StablePushing::PressureModel::UniformDisc};
+        /** \brief The car (its wheelbase, and its physical body for car-car, car-wall and car-block contact) and
+            the bumper-block-floor contact the blocks are pushed with: the scenario's physics, the same the
+            plans are made for. */
+        PushingPhysics physics;
         /** \brief Gap at which a car-block contact is considered, metres (above the car's motion per physics
             step; a contact with a gap only acts once the car has closed it). */
         double contactTolerance{0.01};
@@ -118,7 +109,7 @@ namespace ompl_pushr
         const CarControl &appliedControl(std::size_t car) const { return cars_[car].applied; }
 
         /** \brief The car's body box at its pose. */
-        BoxFrame carBox(std::size_t car) const { return makeBoxFrame(parameters_.carBody, cars_[car].pose); }
+        BoxFrame carBox(std::size_t car) const { return makeBoxFrame(carBody_, cars_[car].pose); }
 
         /** \brief Centre pose of a block. */
         const Pose2 &blockPose(std::size_t block) const { return blocks_[block].pose; }
@@ -166,6 +157,7 @@ namespace ompl_pushr
         void checkCollisions();
 
         SimulatorParameters parameters_;
+        Footprint carBody_;
         double substepDuration_;
         std::mt19937_64 random_;
         std::vector<Car> cars_;

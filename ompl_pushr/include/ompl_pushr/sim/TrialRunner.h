@@ -22,6 +22,9 @@ namespace ompl_pushr
     /** \brief How a trial is run. */
     struct TrialOptions
     {
+        /** \brief The one physics of the trial: TrialRunner gives it to the simulator and to every MPC
+            (their own physics members are overwritten), so the world pushes as the controllers assume. */
+        PushingPhysics physics;
         SimulatorParameters simulator;
         MPCParameters mpc;
         /** \brief Actuation error per robot: empty = ideal actuators, one entry = the same for every robot. */
@@ -108,8 +111,8 @@ namespace ompl_pushr
         double planEndTime() const;
 
     private:
-        /** \brief OMPL_WARN if the MPC's push steering (plus actuation offset) exceeds what the simulated
-            contact holds: such trials lose blocks by construction, not by the plan. */
+        /** \brief OMPL_WARN if an actuation offset lets the applied push steering exceed the stable-pushing
+            limit (the MPC itself never commands beyond it): such trials lose blocks by construction. */
         void warnIfPushesCannotHold() const;
 
         std::vector<Trajectory> plans_;

@@ -45,7 +45,7 @@ namespace ompl_pushr::detail
                 {
                     Primitive primitive;
                     primitive.motion = {turn / robot.turningRadius, gear * step};
-                    const Pose2 end = poseAlong({0.0, 0.0, 0.0}, primitive.motion, 1.0);
+                    const Pose2 end = poseAlongArc({0.0, 0.0, 0.0}, primitive.motion, 1.0);
                     primitive.dx = end.x;
                     primitive.dy = end.y;
                     primitive.dyaw = primitive.motion.curvature * primitive.motion.length;
@@ -408,7 +408,7 @@ namespace ompl_pushr::detail
                 TrajectoryPoint point;
                 point.time = k * dt;
                 point.pose = path->poseAt(k);
-                const CarMotion motion = path->motionAt(k);
+                const ArcMotion motion = path->motionAt(k);
                 point.direction = motion.length > 0.0 ? Direction::Forward
                                                       : (motion.length < 0.0 ? Direction::Reverse : Direction::Stopped);
                 point.phase = Phase::Wait;

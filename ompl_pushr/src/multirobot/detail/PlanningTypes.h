@@ -16,7 +16,7 @@ namespace ompl_pushr::detail
     /** \brief One motion primitive of a robot, precomputed: end pose in the start frame and cost. */
     struct Primitive
     {
-        CarMotion motion;
+        ArcMotion motion;
         double dx{0.0}, dy{0.0}, dyaw{0.0};
         double baseCost{0.0};  ///< step length x turning and reversing multipliers
         int turn{0};           ///< +1 left, 0 straight, -1 right
@@ -40,15 +40,15 @@ namespace ompl_pushr::detail
         std::shared_ptr<ompl::base::SE2StateSpace> steering;
         bool reedsShepp{false};
 
-        SweptFootprint staticSweep(const PoseFrame &pose, const CarMotion &motion) const
+        SweptFootprint staticSweep(const PoseFrame &pose, const ArcMotion &motion) const
         {
             return makeSwept(model.footprint, 0.0, pose, motion);
         }
-        SweptFootprint robotSweep(const PoseFrame &pose, const CarMotion &motion) const
+        SweptFootprint robotSweep(const PoseFrame &pose, const ArcMotion &motion) const
         {
             return makeSwept(model.footprint, robotInflation, pose, motion);
         }
-        SweptFootprint robotSweep(const Pose2 &pose, const CarMotion &motion) const
+        SweptFootprint robotSweep(const Pose2 &pose, const ArcMotion &motion) const
         {
             return makeSwept(model.footprint, robotInflation, pose, motion);
         }
@@ -72,19 +72,19 @@ namespace ompl_pushr::detail
     struct AgentPath
     {
         std::vector<Pose2> poses;
-        std::vector<CarMotion> motions;  ///< motions[k] joins poses[k] and poses[k + 1]
+        std::vector<ArcMotion> motions;  ///< motions[k] joins poses[k] and poses[k + 1]
         double cost{0.0};
         std::uint64_t id{0};  ///< unique within a search: paths are immutable, so an id names a path
 
         int arrival() const { return static_cast<int>(poses.size()) - 1; }
         const Pose2 &poseAt(int step) const { return poses[std::min<std::size_t>(step, poses.size() - 1)]; }
-        CarMotion motionAt(int step) const
+        ArcMotion motionAt(int step) const
         {
-            return step < static_cast<int>(motions.size()) ? motions[step] : CarMotion{};
+            return step < static_cast<int>(motions.size()) ? motions[step] : ArcMotion{};
         }
         std::size_t memoryBytes() const
         {
-            return sizeof(AgentPath) + poses.capacity() * sizeof(Pose2) + motions.capacity() * sizeof(CarMotion);
+            return sizeof(AgentPath) + poses.capacity() * sizeof(Pose2) + motions.capacity() * sizeof(ArcMotion);
         }
     };
 

@@ -171,18 +171,18 @@ namespace ompl_pushr::detail
         setSE2(to_, query.goal.x, query.goal.y, query.goal.yaw);
     }
 
-    bool SpaceTimeAStar::motionValid(const PoseFrame &from, const CarMotion &motion, int step) const
+    bool SpaceTimeAStar::motionValid(const PoseFrame &from, const ArcMotion &motion, int step) const
     {
         return staticClear(from, motion) && dynamicClear(from, motion, step);
     }
 
-    bool SpaceTimeAStar::staticClear(const PoseFrame &from, const CarMotion &motion) const
+    bool SpaceTimeAStar::staticClear(const PoseFrame &from, const ArcMotion &motion) const
     {
-        return motion.isWait() ||
+        return motion.isStill() ||
                !query_->obstacles->collides(query_->robot->staticSweep(from, motion), settings_.sweepTolerance);
     }
 
-    bool SpaceTimeAStar::dynamicClear(const PoseFrame &from, const CarMotion &motion, int step) const
+    bool SpaceTimeAStar::dynamicClear(const PoseFrame &from, const ArcMotion &motion, int step) const
     {
         const RobotPlanningModel &robot = *query_->robot;
         const double tolerance = settings_.sweepTolerance;
@@ -289,7 +289,7 @@ namespace ompl_pushr::detail
         {
             const double length = segments[s].length;
             const int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(length) / settings_.stepLength - 1e-9)));
-            const CarMotion motion{segments[s].curvature, length / pieces};
+            const ArcMotion motion{segments[s].curvature, length / pieces};
             const int turn = motion.curvature > 0.0 ? 1 : (motion.curvature < 0.0 ? -1 : 0);
             const int gear = length < 0.0 ? -1 : 1;
             for (int k = 0; k < pieces; ++k)
@@ -299,7 +299,7 @@ namespace ompl_pushr::detail
                 lastGear = gear;
                 shotPoses_.push_back(pose);
                 shotMotions_.push_back(motion);
-                pose = poseAlong(pose, motion, 1.0);
+                pose = poseAlongArc(pose, motion, 1.0);
                 ++time;
             }
         }
@@ -353,7 +353,7 @@ namespace ompl_pushr::detail
             const Node &node = nodes_[chain[k]];
             path.poses.push_back({node.x, node.y, node.yaw});
             if (k > 0)
-                path.motions.push_back(node.motion == kWait ? CarMotion{} : robot.primitives[node.motion].motion);
+                path.motions.push_back(node.motion == kWait ? ArcMotion{} : robot.primitives[node.motion].motion);
         }
         path.cost = nodes_[nodeIndex].g;
         return path;
@@ -489,7 +489,7 @@ namespace ompl_pushr::detail
                 const BinTable::Entry *seen = bins_.find(key);
                 if (seen != nullptr && (seen->closed || seen->bestCost <= g))
                     continue;
-                const CarMotion motion = wait ? CarMotion{} : robot.primitives[p].motion;
+                const ArcMotion motion = wait ? ArcMotion{} : robot.primitives[p].motion;
                 if (!wait)
                 {
                     const std::uint16_t bit = static_cast<std::uint16_t>(1u << p);

@@ -65,13 +65,13 @@ namespace ompl_pushr::detail
 
         /** \brief Whether a motion from \e from during step \e step is valid for the current query
             (obstacles, bounds, constraints, earlier robots). */
-        bool motionValid(const PoseFrame &from, const CarMotion &motion, int step) const;
+        bool motionValid(const PoseFrame &from, const ArcMotion &motion, int step) const;
 
         /** \brief Whether a motion keeps clear of the static world (obstacles and bounds). */
-        bool staticClear(const PoseFrame &from, const CarMotion &motion) const;
+        bool staticClear(const PoseFrame &from, const ArcMotion &motion) const;
 
         /** \brief Whether a motion during step \e step keeps clear of the constraints and earlier robots. */
-        bool dynamicClear(const PoseFrame &from, const CarMotion &motion, int step) const;
+        bool dynamicClear(const PoseFrame &from, const ArcMotion &motion, int step) const;
 
     private:
         struct Node
@@ -118,7 +118,7 @@ namespace ompl_pushr::detail
         std::shared_ptr<ompl::base::SE2StateSpace> stateAllocator_;
 
         std::vector<Pose2> shotPoses_;
-        std::vector<CarMotion> shotMotions_;
+        std::vector<ArcMotion> shotMotions_;
     };
 }  // namespace ompl_pushr::detail
 

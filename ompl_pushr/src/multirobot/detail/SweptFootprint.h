@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ompl_pushr/state_spaces/CarKinematics.h"
 #include "ompl_pushr/state_spaces/Pose2.h"
 #include "ompl_pushr/validity/Collision2D.h"
 #include "ompl_pushr/validity/Environment.h"
@@ -21,49 +22,6 @@
 
 namespace ompl_pushr::detail
 {
-    /** \brief One step of a car: constant signed curvature (1/m, positive = left) over a signed arc
-        length (metres, negative = reverse gear); length 0 is a wait. */
-    struct CarMotion
-    {
-        double curvature{0.0};
-        double length{0.0};
-
-        bool isWait() const { return length == 0.0; }
-    };
-
-    /** \brief Forward and sideways displacement in the start frame after arc length \e s at curvature
-        \e k, given sin and cos of the heading change k * s. */
-    inline void arcOffsets(double k, double s, double sinTurn, double cosTurn, double &forward, double &side)
-    {
-        const double turn = k * s;
-        if (std::abs(turn) < 1e-6)
-        {
-            // Series of sin(t)/k and (1 - cos t)/k: no cancellation for nearly straight motion.
-            const double t2 = turn * turn;
-            forward = s * (1.0 - t2 / 6.0);
-            side = 0.5 * turn * s * (1.0 - t2 / 12.0);
-        }
-        else
-        {
-            forward = sinTurn / k;
-            side = (1.0 - cosTurn) / k;
-        }
-    }
-
-    /** \brief The pose a \e fraction of the way along \e motion from \e from (yaw in [-pi, pi)). */
-    inline Pose2 poseAlong(const Pose2 &from, const CarMotion &motion, double fraction)
-    {
-        const double s = motion.length * fraction;
-        const double turn = motion.curvature * s;
-        const double sinTurn = std::sin(turn);
-        const double cosTurn = std::cos(turn);
-        double forward, side;
-        arcOffsets(motion.curvature, s, sinTurn, cosTurn, forward, side);
-        const double c = std::cos(from.yaw);
-        const double sn = std::sin(from.yaw);
-        return {from.x + c * forward - sn * side, from.y + sn * forward + c * side, normalizeAngle(from.yaw + turn)};
-    }
-
     /** \brief A footprint (possibly inflated) driven through one motion during one time step. */
     struct SweptFootprint
     {
@@ -74,11 +32,9 @@ namespace ompl_pushr::detail
         double startSin{0.0};
         double curvature{0.0};
         double length{0.0};
-        double centerOffset{0.0};  ///< box centre ahead of the rear axle
-        double halfLength{0.0};    ///< inflated
-        double halfWidth{0.0};     ///< inflated
-        double lipschitz{0.0};     ///< bound on any body point's displacement per unit fraction
-        double reach{0.0};         ///< radius about the start axle containing the whole sweep
+        Footprint footprint;    ///< inflated
+        double lipschitz{0.0};  ///< bound on any body point's displacement per unit fraction
+        double reach{0.0};      ///< radius about the start axle containing the whole sweep
 
         bool isStatic() const { return length == 0.0; }
     };
@@ -102,7 +58,7 @@ namespace ompl_pushr::detail
     };
 
     inline SweptFootprint makeSwept(const Footprint &footprint, double inflation, const PoseFrame &start,
-                                    const CarMotion &motion)
+                                    const ArcMotion &motion)
     {
         SweptFootprint swept;
         swept.startX = start.x;
@@ -112,9 +68,7 @@ namespace ompl_pushr::detail
         swept.startSin = start.sinYaw;
         swept.curvature = motion.curvature;
         swept.length = motion.length;
-        swept.centerOffset = 0.5 * (footprint.front - footprint.back);
-        swept.halfLength = 0.5 * (footprint.front + footprint.back) + inflation;
-        swept.halfWidth = footprint.halfWidth + inflation;
+        swept.footprint = footprint.inflated(inflation);
         const double rho = bodyRadius(footprint, inflation);
         swept.lipschitz = std::abs(motion.length) * (1.0 + std::abs(motion.curvature) * rho);
         swept.reach = std::abs(motion.length) + rho;
@@ -122,7 +76,7 @@ namespace ompl_pushr::detail
     }
 
     inline SweptFootprint makeSwept(const Footprint &footprint, double inflation, const Pose2 &start,
-                                    const CarMotion &motion)
+                                    const ArcMotion &motion)
     {
         return makeSwept(footprint, inflation, PoseFrame(start), motion);
     }
@@ -135,27 +89,8 @@ namespace ompl_pushr::detail
         double c = swept.startCos;
         double s = swept.startSin;
         if (swept.length != 0.0)
-        {
-            const double arc = swept.length * fraction;
-            const double turn = swept.curvature * arc;
-            const double sinTurn = std::sin(turn);
-            const double cosTurn = std::cos(turn);
-            double forward, side;
-            arcOffsets(swept.curvature, arc, sinTurn, cosTurn, forward, side);
-            axleX += swept.startCos * forward - swept.startSin * side;
-            axleY += swept.startSin * forward + swept.startCos * side;
-            c = swept.startCos * cosTurn - swept.startSin * sinTurn;
-            s = swept.startSin * cosTurn + swept.startCos * sinTurn;
-        }
-        BoxFrame frame;
-        frame.centerX = axleX + swept.centerOffset * c;
-        frame.centerY = axleY + swept.centerOffset * s;
-        frame.axisX = c;
-        frame.axisY = s;
-        frame.halfLength = swept.halfLength + extra;
-        frame.halfWidth = swept.halfWidth + extra;
-        frame.boundingRadius = std::sqrt(frame.halfLength * frame.halfLength + frame.halfWidth * frame.halfWidth);
-        return frame;
+            advanceFrameAlongArc({swept.curvature, swept.length}, fraction, axleX, axleY, c, s);
+        return makeBoxFrame(swept.footprint, axleX, axleY, c, s, extra);
     }
 
     /** \brief Whether the two sweeps' reach discs are disjoint (a cheap proof of separation). */
@@ -270,8 +205,8 @@ namespace ompl_pushr::detail
         auto outside = [&](double fraction)
         {
             const BoxFrame frame = frameAt(a, fraction, 0.0);
-            const double x = frame.centerX - a.centerOffset * frame.axisX;
-            const double y = frame.centerY - a.centerOffset * frame.axisY;
+            const double x = frame.centerX - a.footprint.centreAhead() * frame.axisX;
+            const double y = frame.centerY - a.footprint.centreAhead() * frame.axisY;
             return !bounds.contains(x, y);
         };
         if (outside(1.0) || outside(0.0))

@@ -40,6 +40,14 @@ namespace ompl_pushr
         return std::hypot(a.x - b.x, a.y - b.y);
     }
 
+    /** \brief The straight blend a \e fraction (0..1) of the way from \e from to \e to, turning the short way:
+        how motions that are no car motion are drawn and swept, so that a checker still sees where they go. */
+    inline Pose2 blendPoses(const Pose2 &from, const Pose2 &to, double fraction)
+    {
+        return {from.x + fraction * (to.x - from.x), from.y + fraction * (to.y - from.y),
+                normalizeAngle(from.yaw + fraction * angleDifference(to.yaw, from.yaw))};
+    }
+
     /** \brief The pose moved by \e distance along its own heading (negative moves backwards). */
     inline Pose2 offsetAlongHeading(const Pose2 &pose, double distance)
     {

@@ -3,10 +3,46 @@
 
 #include <optional>
 
+#include "ompl_pushr/state_spaces/CarGeometry.h"
 #include "ompl_pushr/state_spaces/CarKinematics.h"
 
 namespace ompl_pushr
 {
+    /** \brief How a block's weight is spread over the floor, which sets its limit surface's c = m_max / f_max. */
+    enum class SupportPressure
+    {
+        /** Uniform over a disc of radius sqrt(2) d (PuSHR's limit_surface): c = 2 sqrt(2) d / 3. */
+        UniformDisc,
+        /** Uniform over the square block: c = s (sqrt 2 + ln(1 + sqrt 2)) / 6, the mean distance from the
+            centre. */
+        UniformSquare
+    };
+
+    /** \brief "uniform_disc" or "uniform_square" (the scenario files' spelling). */
+    const char *toString(SupportPressure pressure);
+
+    /** \brief The bumper friction at which the limit-surface model gives the paper's pushing limit of 0.17 rad
+        for the MuSHR body (CarGeometry) and the 0.1 m cube on uniform disc support: about 0.2545. */
+    double paperBumperFriction();
+
+    /** \brief The one contact model of a pushing car and its blocks: what the stable-pushing limit, the
+        planner's push profile, the MPC's push steering cap and the simulator's pushing all derive from
+        (with the CarGeometry and each block's size). The defaults reproduce the paper's 0.17 rad pushing
+        limit (Sec. IV-E); scenarios override them with the optional `physics:` keys and the command line
+        with --bumper-friction. */
+    struct ContactModel
+    {
+        /** \brief Bumper-block Coulomb friction coefficient. */
+        double bumperFriction{paperBumperFriction()};
+        /** \brief Block-floor friction coefficient (scales the floor's force and moment alike, so the stable
+            radius does not depend on it). */
+        double floorFriction{0.3};
+        /** \brief Weight of a block, newtons (cancels in the radius like floorFriction). */
+        double blockWeight{6.0};
+        /** \brief Support pressure model of the blocks. */
+        SupportPressure pressure{SupportPressure::UniformDisc};
+    };
+
     /** \brief The tightest turn a car can make while a block stays put on its front bumper, from the
         physics of quasistatic pushing with a line contact (Lynch & Mason, "Stable Pushing", IJRR 1996;
         PuSHR, Talia et al., Sec. IV-E and Fig. 4). Background and the reproducible values:
@@ -36,30 +72,23 @@ namespace ompl_pushr
             Stable
         };
 
-        /** \brief How the block's weight is spread over the floor, which sets c = m_max / f_max. */
-        enum class PressureModel
-        {
-            /** Uniform over a disc of radius sqrt(2) d (PuSHR's limit_surface): c = 2 sqrt(2) d / 3. */
-            UniformDisc,
-            /** Uniform over the square block: c = s (sqrt 2 + ln(1 + sqrt 2)) / 6, the mean distance
-                from the centre. */
-            UniformSquare
-        };
+        /** \brief The support pressure models (SupportPressure). */
+        using PressureModel = SupportPressure;
 
-        /** \brief Physical parameters; defaults are MuSHR with the 0.1 m cube and the bumper friction at
-            which the limit-surface model gives the paper's 0.17 rad. */
+        /** \brief Physical parameters; the defaults are the MuSHR body of CarGeometry with the 0.1 m cube and
+            the default ContactModel, whose limit is the paper's 0.17 rad. */
         struct Parameters
         {
             /** \brief Bumper-block Coulomb friction coefficient. */
-            double bumperFriction{0.243};
+            double bumperFriction{paperBumperFriction()};
             /** \brief Side of the square block, metres; the contact face is blockSize / 2 from its centre. */
             double blockSize{0.1};
             /** \brief Half the width of the bumper-block contact, metres (the whole face of a 0.1 m cube). */
             double contactHalfWidth{0.05};
             /** \brief Rear axle to front axle, metres. */
-            double wheelbase{kMushrWheelbase};
+            double wheelbase{CarGeometry{}.wheelbase};
             /** \brief Front axle to the bumper face, metres. */
-            double bumperToFrontAxle{0.07};
+            double bumperToFrontAxle{CarGeometry{}.bumperToFrontAxle()};
             /** \brief Block-floor friction coefficient (scales f_max and m_max alike; the radius does not
                 depend on it). */
             double floorFriction{0.3};
@@ -75,11 +104,21 @@ namespace ompl_pushr
             std::optional<double> steeringOverride;
         };
 
-        /** \brief PuSHR's limit_surface configuration with the sandpaper bumper (mu 0.214). */
+        /** \brief The parameters of a car of geometry \e car pushing a block of side \e blockSize (its whole face
+            in contact) under \e contact. */
+        static Parameters forCar(const CarGeometry &car, const ContactModel &contact, double blockSize);
+
+        /** \brief PuSHR's limit_surface configuration (its own geometry: bumper 0.07 m ahead of the front axle)
+            with the sandpaper bumper (mu 0.214). */
         static Parameters mushrSandpaperBumper();
 
         /** \brief PuSHR's limit_surface configuration with the plastic bumper (mu 0.142). */
         static Parameters mushrPlasticBumper();
+
+        /** \brief The bumper friction at which the limit-surface model gives exactly \e steering (rad) with
+            every other value of \e parameters; throws std::invalid_argument when no friction reaches it (the
+            contact width, not the friction, limits the turn). */
+        static double frictionForSteeringLimit(const Parameters &parameters, double steering);
 
         /** \brief The default Parameters. */
         StablePushing();

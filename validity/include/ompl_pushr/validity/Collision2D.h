@@ -53,20 +53,27 @@ namespace ompl_pushr
                 std::sqrt(box.halfLength * box.halfLength + box.halfWidth * box.halfWidth)};
     }
 
-    /** \brief The frame of a footprint placed at a rear-axle pose (same box as Footprint::at()). */
-    inline BoxFrame makeBoxFrame(const Footprint &footprint, const Pose2 &pose)
+    /** \brief The frame of a footprint grown by \e extra on every side, with its rear axle at (x, y) heading
+        (cosYaw, sinYaw): the box of Footprint::at() without trigonometry, for kernels that move many boxes. */
+    inline BoxFrame makeBoxFrame(const Footprint &footprint, double x, double y, double cosYaw, double sinYaw,
+                                 double extra = 0.0)
     {
-        const double cosYaw = std::cos(pose.yaw);
-        const double sinYaw = std::sin(pose.yaw);
-        const double centerOffset = 0.5 * (footprint.front - footprint.back);
-        const double halfLength = 0.5 * (footprint.front + footprint.back);
-        return {pose.x + centerOffset * cosYaw,
-                pose.y + centerOffset * sinYaw,
+        const double centerOffset = footprint.centreAhead();
+        const double halfLength = 0.5 * footprint.length() + extra;
+        const double halfWidth = footprint.halfWidth + extra;
+        return {x + centerOffset * cosYaw,
+                y + centerOffset * sinYaw,
                 cosYaw,
                 sinYaw,
                 halfLength,
-                footprint.halfWidth,
-                std::sqrt(halfLength * halfLength + footprint.halfWidth * footprint.halfWidth)};
+                halfWidth,
+                std::sqrt(halfLength * halfLength + halfWidth * halfWidth)};
+    }
+
+    /** \brief The frame of a footprint placed at a rear-axle pose (same box as Footprint::at()). */
+    inline BoxFrame makeBoxFrame(const Footprint &footprint, const Pose2 &pose)
+    {
+        return makeBoxFrame(footprint, pose.x, pose.y, std::cos(pose.yaw), std::sin(pose.yaw));
     }
 
     /** \brief Half extents of the box's axis-aligned bounding box (x, y). */
