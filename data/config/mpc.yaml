@@ -14,7 +14,7 @@ step_duration: 0.125         # s, dt (N dt v = 0.6 m)
 steering_levels: 9           # odd, so that straight is a level
 steering_blocks: 3
 free_steering_limit: 0.38    # rad, the original MPC's range: authority beyond the plans' 0.314
-push_steering_limit: 0.20    # rad: a cap; never above the physics' stable-pushing limit (0.17 by default)
+push_steering_limit: 0.38    # rad: the servo's range; never above the physics' stable-pushing limit (0.17 by default)
 
 # Reference
 look_ahead_distance: 0.6     # m, d_thr

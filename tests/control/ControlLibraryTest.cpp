@@ -122,7 +122,7 @@ TEST_F(ControlLibraryTest, TrackingMPCBuildsOneLibraryPerPhase)
     const MPCParameters parameters;
     const TrackingMPC mpc(parameters);
     EXPECT_EQ(mpc.getLibrary(false).getParameters().steeringLimit, parameters.freeSteeringLimit);
-    // The push library never steers beyond the physics' stable-pushing limit (0.17 rad, below the 0.20 cap).
+    // The push library never steers beyond the physics' stable-pushing limit (0.17 rad, below the servo's 0.38).
     EXPECT_EQ(mpc.getLibrary(true).getParameters().steeringLimit, parameters.pushSteering());
     EXPECT_NEAR(parameters.pushSteering(), 0.17, 1e-12);
     // Shared libraries must match the parameters.

@@ -283,7 +283,7 @@ TEST_F(TrackingMPCTest, UsesThePushLibraryWhilePushing)
                                       });
     for (const CarControl &control : result.controls)
         largestSteering = std::max(largestSteering, std::fabs(control.steering));
-    // The stable-pushing limit of the default physics (0.17 rad), below the configured cap of 0.20.
+    // The stable-pushing limit of the default physics (0.17 rad), below the servo's range of 0.38.
     EXPECT_DOUBLE_EQ(largestSteering, MPCParameters{}.pushSteering());
     EXPECT_NEAR(MPCParameters{}.pushSteering(), 0.17, 1e-12);
     EXPECT_LT(result.finalError, 0.03);

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "CliSupport.h"
+#include "ompl_pushr/io/ScenarioJson.h"
+#include "ompl_pushr/io/ScenarioLoader.h"
 #include "Commands.h"
 #include "ompl_pushr/io/InputError.h"
 
@@ -25,12 +27,15 @@ namespace ompl_pushr::cli
             return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
         }
 
-        /** Adds --time-limit and --assignment. */
+        /** Adds --time-limit, --assignment and --bumper-friction. */
         void addPlannerOptions(po::options_description &options)
         {
-            options.add_options()("time-limit",
-                                  po::value<double>()->default_value(PushrPlannerParameters{}.totalTimeLimit),
-                                  "wall-clock limit of the planning, seconds")(
+            options.add_options()("bumper-friction", po::value<double>(),
+                                  "bumper-block friction coefficient, replacing the scenario's physics (default: the "
+                                  "scenario's physics.bumper_friction, else 0.2545, whose stable push limit is the "
+                                  "paper's 0.17 rad)")(
+                "time-limit", po::value<double>()->default_value(PushrPlannerParameters{}.totalTimeLimit),
+                "wall-clock limit of the planning, seconds")(
                 "assignment", po::value<std::string>()->default_value("ta"),
                 "ta: ECBS-TA assigns the blocks (PuSHR); given: the file's own assignment (format A), or block j "
                 "to robot j mod n (format B)");
@@ -77,8 +82,38 @@ namespace ompl_pushr::cli
                               }
                               invocation.json = invocation.values.count("json") != 0;
                               invocation.parameters = plannerParameters(invocation.values);
+                              if (invocation.values.count("bumper-friction") != 0)
+                              {
+                                  const double mu = invocation.values["bumper-friction"].as<double>();
+                                  if (!(mu > 0.0) || !(mu <= 5.0))
+                                      throw po::invalid_option_value("--bumper-friction " + std::to_string(mu) +
+                                                                     " (must lie in (0, 5])");
+                                  invocation.bumperFriction = mu;
+                              }
                               return body(invocation);
                           });
+    }
+
+    Scenario PipelineInvocation::loadScenario(const std::string &path) const
+    {
+        Scenario scenario = ompl_pushr::loadScenario(path);
+        if (bumperFriction)
+            scenario.physics.contact.bumperFriction = *bumperFriction;
+        return scenario;
+    }
+
+    nlohmann::json physicsJson(const Scenario &scenario, const Plan &plan, const MPCParameters &mpc)
+    {
+        const double blockSize = scenario.blocks.empty() ? 0.1 : scenario.blocks.front().size;
+        MPCParameters pushing = mpc;
+        pushing.physics = scenario.physics;
+        pushing.blockSize = blockSize;
+        nlohmann::json json = toJson(scenario.physics, blockSize);
+        json["planned_push_steering_rad"] =
+            plan.pushSteering.empty() ? nlohmann::json(nullptr) : nlohmann::json(plan.pushSteering.front());
+        json["mpc_max_push_steering_rad"] = pushing.pushSteering();
+        json["arena_margin"] = scenario.arenaMargin;
+        return json;
     }
 
     std::optional<std::string> optionalString(const po::variables_map &values, const std::string &name)

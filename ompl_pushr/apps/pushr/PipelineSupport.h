@@ -35,7 +35,16 @@ namespace ompl_pushr::cli
         boost::program_options::variables_map values;
         bool json{false};
         PushrPlannerParameters parameters;
+        /** \brief --bumper-friction, when given: replaces the scenario's. */
+        std::optional<double> bumperFriction;
+
+        /** \brief Loads the scenario file with the command line's physics overrides applied. */
+        Scenario loadScenario(const std::string &path) const;
     };
+
+    /** \brief {"bumper_friction", "floor_friction", "support", "block_size", "stable_push_steering_rad",
+        "planned_push_steering_rad", "mpc_max_push_steering_rad", "arena_margin"}: the one physics of a run. */
+    nlohmann::json physicsJson(const Scenario &scenario, const Plan &plan, const MPCParameters &mpc);
 
     /** \brief Runs a pipeline command under runGuarded. \e visible holds the command's own options
         (including --help and --json); the planner options (--time-limit, --assignment) are appended

@@ -31,7 +31,7 @@ namespace ompl_pushr::cli
             {
                 const po::variables_map &values = invocation.values;
                 const bool json = invocation.json;
-                const Scenario scenario = loadScenario(values["scenario"].as<std::string>());
+                const Scenario scenario = invocation.loadScenario(values["scenario"].as<std::string>());
                 const std::string outputPath = values["output"].as<std::string>();
                 const std::optional<std::string> svgPath = optionalString(values, "svg");
                 // Opening the writers first reports an unwritable path before minutes of planning.

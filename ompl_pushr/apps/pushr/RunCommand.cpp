@@ -28,7 +28,7 @@ namespace ompl_pushr::cli
                 const bool json = invocation.json;
                 const std::string path =
                     optionalString(invocation.values, "scenario").value_or(bundledScenarioDir() + "/ex3.yaml");
-                const Scenario scenario = loadScenario(path);
+                const Scenario scenario = invocation.loadScenario(path);
                 const std::string paper = paperScenarioName(scenario.name);
 
                 const Plan plan = PushrPlanner(invocation.parameters).plan(scenario);

@@ -71,7 +71,7 @@ namespace ompl_pushr::cli
                     throw po::invalid_option_value("--speed-gain / --steering-offset (must be finite, gain positive)");
                 options.trial.actuation = {actuation};
 
-                const Scenario scenario = loadScenario(values["scenario"].as<std::string>());
+                const Scenario scenario = invocation.loadScenario(values["scenario"].as<std::string>());
                 const std::optional<std::string> svgPath = optionalString(values, "svg");
                 std::unique_ptr<AtomicFileWriter> svgWriter = svgPath ? openOutput(*svgPath, "--svg") : nullptr;
 
@@ -105,6 +105,7 @@ namespace ompl_pushr::cli
                     result["seed"] = options.seed;
                     result["perturb_m"] = options.perturbRadius;
                     result["plan"] = planJson;
+                    result["physics"] = physicsJson(scenario, plan, options.trial.mpc);
                     result["svg"] = svgPath ? nlohmann::json(*svgPath) : nlohmann::json(nullptr);
                     std::cout << result.dump(2) << "\n";
                     return static_cast<int>(kExitOk);

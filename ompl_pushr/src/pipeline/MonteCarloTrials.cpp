@@ -41,16 +41,6 @@ namespace ompl_pushr
         }
 
         /** The environment the MPCs keep to: the scenario's static world with the plan's bounds policy. */
-        Environment executionEnvironment(const Plan &plan, const Scenario &scenario)
-        {
-            Environment environment = scenario.staticEnvironment();
-            if (!plan.segments.empty())
-            {
-                environment.boundsPolicy = plan.segments.front().problem.environment.boundsPolicy;
-                environment.boundsMargin = plan.segments.front().problem.environment.boundsMargin;
-            }
-            return environment;
-        }
     }  // namespace
 
     std::uint64_t trialSeed(std::uint64_t seed, std::size_t index)
@@ -96,13 +86,17 @@ namespace ompl_pushr
             throw std::invalid_argument("runTrials: the plan has " + std::to_string(plan.trajectories.size()) +
                                         " robots, the scenario " + std::to_string(scenario.robotCount()));
 
-        const Environment environment = executionEnvironment(plan, scenario);
-        const TrialRunner runner(plan.trajectories, scenario.blocks, environment, options.trial);
+        // The world is the scenario's: its arena, its obstacles and its physics (the plan was made for the
+        // same scenario, so for the same physics).
+        const Environment environment = scenario.staticEnvironment();
+        TrialOptions trialOptions = options.trial;
+        trialOptions.physics = scenario.physics;
+        const TrialRunner runner(plan.trajectories, scenario.blocks, environment, trialOptions);
         // The traced trial gets its own runner so that the others do not pay for recording.
         std::unique_ptr<TrialRunner> tracingRunner;
         if (options.traceTrial >= 0 && static_cast<std::size_t>(options.traceTrial) < options.trials)
         {
-            TrialOptions tracing = options.trial;
+            TrialOptions tracing = trialOptions;
             tracing.recordTrace = true;
             tracingRunner = std::make_unique<TrialRunner>(plan.trajectories, scenario.blocks, environment, tracing);
         }

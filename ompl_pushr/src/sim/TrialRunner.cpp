@@ -104,6 +104,12 @@ namespace ompl_pushr
 
         Simulator simulator(options_.simulator, seed);
         simulator.setObstacles(environment_);
+        if (environment_.boundsPolicy == BoundsPolicy::FootprintInside)
+        {
+            const double margin = environment_.boundsMargin;
+            const WorkspaceBounds &b = environment_.bounds;
+            simulator.setArena({b.minX - margin, b.minY - margin, b.maxX + margin, b.maxY + margin});
+        }
         std::vector<TrackingMPC> controllers;
         controllers.reserve(robots);
         for (std::size_t i = 0; i < robots; ++i)
@@ -186,6 +192,9 @@ namespace ompl_pushr
 
         metrics.collision = simulator.hasCollision();
         metrics.firstCollision = simulator.collision();
+        metrics.contacts = simulator.contactEvents();
+        if (const ContactEvent *failing = simulator.firstFailingContact())
+            metrics.failingContact = *failing;
         metrics.timeout = !metrics.collision && !allFinished;
         metrics.duration = simulator.time();
         metrics.minDistance = simulator.minCarDistance();

@@ -73,12 +73,13 @@ namespace ompl_pushr
             0.066 rad of authority beyond the plans' 0.314 to correct errors on the tightest arcs, and the
             MuSHR servo reaches it (docs/original-pushr.md §6.2). */
         double freeSteeringLimit{0.38};
-        /** \brief A cap on the steering while pushing, rad. The MPC never steers beyond the physics'
-            stable-pushing limit (physics.stableSteeringLimit(blockSize), 0.17 rad by default) whatever this
-            says: pushSteering() is the smaller of the two. The planner pushes at the stable limit minus a
-            control margin, so that a robot that drifts to the outside of a push arc keeps the authority to
-            come back (see TrackingMPCTest.SteeringAuthorityBeyondThePlanLetsAPushArcBeReachedFromInside). */
-        double pushSteeringLimit{0.20};
+        /** \brief The car's steering range while pushing, rad (the servo's, as freeSteeringLimit). The MPC
+            never steers beyond the physics' stable-pushing limit (physics.stableSteeringLimit(blockSize), 0.17
+            rad by default) whatever this says: pushSteering() is the smaller of the two. The planner pushes
+            at the stable limit minus a control margin, so that a robot that drifts to the outside of a push
+            arc keeps the authority to come back (see
+            TrackingMPCTest.SteeringAuthorityBeyondThePlanLetsAPushArcBeReachedFromInside). */
+        double pushSteeringLimit{0.38};
         ///@}
 
         /** \name Reference */

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <array>
 #include <deque>
 #include <limits>
 #include <random>
@@ -53,26 +54,62 @@ namespace ompl_pushr
         bool stopAtCollision{true};
     };
 
+    /** \brief What touched what in a ContactEvent. */
+    enum class ContactKind
+    {
+        CarCar,        ///< two car bodies overlap: a collision, the trial fails
+        CarWall,       ///< a car body reaches the arena's wall: the trial fails
+        CarObstacle,   ///< a car body reaches a static obstacle: the trial fails
+        CarBlock,      ///< a car touches a block (a push begins; any face of a car pushes)
+        BlockBlock,    ///< a pushed block meets another block: the trial fails
+        BlockWall,     ///< a pushed block meets the arena's wall and stops (so does its pusher)
+        BlockObstacle  ///< a pushed block meets a static obstacle and stops (so does its pusher)
+    };
+
+    /** \brief "car-car", "car-wall", "car-obstacle", "car-block", "block-block", "block-wall", "block-obstacle". */
+    const char *toString(ContactKind kind);
+
+    /** \brief Whether a contact of this kind fails a trial (car-car, car-wall, car-obstacle, block-block). */
+    bool failsTrial(ContactKind kind);
+
+    /** \brief The start of one contact episode between two bodies. */
+    struct ContactEvent
+    {
+        double time{0.0};
+        ContactKind kind{ContactKind::CarCar};
+        /** \brief The car (or, for block-* kinds, the block) that made the contact. */
+        int first{-1};
+        /** \brief The other car or block; the obstacle's index for *-obstacle kinds; -1 for walls. */
+        int second{-1};
+    };
+
     /** \brief The first collision of a car. */
     struct SimulatorCollision
     {
         double time{std::numeric_limits<double>::quiet_NaN()};
         int carA{-1};
-        /** \brief The other car, or -1 for a static obstacle. */
+        /** \brief The other car, or -1 for a static obstacle or the arena's wall. */
         int carB{-1};
     };
 
     /** \brief A fast, deterministic, I/O-free 2-D simulator of PuSHR: n car-like robots with the exact
         rear-axle kinematic model (integrateControl) and optional actuation error, and m square blocks moved
-        by quasistatic pushing (BlockContact.h). A block is a body, not a passenger: a car moves it only
-        through contact, rigidly while the car's motion lies in the stable set of the line contact, and
-        otherwise it slides along the bumper or pivots off a corner and is lost. Any face of a car pushes
-        (a car never passes through a block). Blocks do not interact with each other or with obstacles.
+        by quasistatic pushing (BlockContact.h), all with the scenario's one physics (SimulatorParameters).
+        A block is a body, not a passenger: a car moves it only through contact, rigidly while the car's
+        motion lies in the stable set of the line contact, and otherwise it slides along the bumper or
+        pivots off a corner and is lost. Any face of a car pushes (a car never passes through a block).
 
-        Cars follow commands held for one control period (default 20 Hz), integrated in substeps. Two
-        cars whose bodies overlap have collided; the simulation then stops (by default). A car overlapping a
-        static obstacle (setObstacles) is a collision too. The simulated time advances without any waiting,
-        so a trial runs thousands of times faster than real time. */
+        Solid things: the arena (setArena(): the workspace grown by its margin) has walls, and static
+        obstacles (setObstacles()) are solid. A car whose body would enter a wall or an obstacle stays where
+        it was (it is blocked, and the contact is recorded); so does one whose push would drive a block into
+        a wall or an obstacle (the block stops). A pushed block that meets another block pushes it with the
+        same quasistatic contact model, or, if that block cannot move, stops. Every contact episode is
+        recorded as a ContactEvent; car-car, car-wall, car-obstacle and block-block contacts fail a trial,
+        and the simulation then stops (by default).
+
+        Cars follow commands held for one control period (default 20 Hz), integrated in substeps. The
+        simulated time advances without any waiting, so a trial runs thousands of times faster than real
+        time. */
     class Simulator
     {
     public:
@@ -85,8 +122,11 @@ namespace ompl_pushr
         /** \brief Adds a square block of side \e size centred at \e pose; returns its index. */
         std::size_t addBlock(const Pose2 &pose, double size = 0.1);
 
-        /** \brief The static obstacles a car may collide with (the bounds are not walls). */
+        /** \brief The static obstacles (boxes and discs of \e environment; its bounds are ignored). */
         void setObstacles(const Environment &environment);
+
+        /** \brief The arena whose walls no car body or block crosses. Without one there are no walls. */
+        void setArena(const WorkspaceBounds &arena);
 
         /** \brief Advances one control period with one command per car. */
         void step(const std::vector<CarControl> &commands);
@@ -124,9 +164,18 @@ namespace ompl_pushr
         PushMode blockMode(std::size_t block) const { return blocks_[block].mode; }
         int blockPusher(std::size_t block) const { return blocks_[block].pusher; }
 
-        /** \brief Whether a collision happened, and the first one. */
-        bool hasCollision() const { return collision_.carA >= 0; }
+        /** \brief Whether a contact that fails a trial happened (failsTrial()), and the first one. */
+        bool hasCollision() const { return collision_.carA >= 0 || failedEvent_ >= 0; }
         const SimulatorCollision &collision() const { return collision_; }
+
+        /** \brief Every contact episode so far, in order. */
+        const std::vector<ContactEvent> &contactEvents() const { return events_; }
+
+        /** \brief The first contact that fails a trial, if any. */
+        const ContactEvent *firstFailingContact() const
+        {
+            return failedEvent_ >= 0 ? &events_[static_cast<std::size_t>(failedEvent_)] : nullptr;
+        }
 
         /** \brief Least distance between two cars' reference points (rear axles) so far, over every physics
             step; +inf with fewer than two cars. */
@@ -151,10 +200,26 @@ namespace ompl_pushr
             double limitSurfaceRadius{0.0};
             PushMode mode{PushMode::Free};
             int pusher{-1};
+            /** The block's motion in the current physics step (zero when it rests). */
+            RigidMotion motion;
         };
 
         void pushBlocks(double duration);
         void checkCollisions();
+        /** Keeps blocks out of walls, obstacles and each other after a physics step; a block that cannot go
+            where it was pushed stays, and so does its pusher. */
+        void resolveBlockContacts(const std::vector<Pose2> &carsBefore, const std::vector<Pose2> &blocksBefore,
+                                  double duration);
+        /** Whether a box meets a wall (-1) or an obstacle (its index; discs after boxes), or neither (-2). */
+        int boxObstruction(const BoxFrame &box) const;
+        /** Whether a block's box at its pose meets a wall (-1) or an obstacle (its index), or neither (-2). */
+        int blockObstruction(std::size_t block) const;
+        /** Whether a car's body at its pose meets a wall (-1) or an obstacle (its index), or neither (-2). */
+        int carObstruction(std::size_t car) const;
+        /** Records the start of a contact episode between \e first and \e second of \e kind. */
+        void noteContact(ContactKind kind, int first, int second);
+        /** Ends the episodes whose bodies have been apart for a while (called once per physics step). */
+        void endEpisodes();
 
         SimulatorParameters parameters_;
         Footprint carBody_;
@@ -164,6 +229,17 @@ namespace ompl_pushr
         std::vector<BlockBody> blocks_;
         std::vector<BoxFrame> obstacleBoxes_;
         std::vector<Circle> obstacleCircles_;
+        bool hasArena_{false};
+        WorkspaceBounds arena_;
+        std::vector<ContactEvent> events_;
+        int failedEvent_{-1};
+        /** A contact going on: (kind, first, second) and when it was last seen. */
+        struct Episode
+        {
+            std::array<int, 3> key;
+            double lastSeen{0.0};
+        };
+        std::vector<Episode> episodes_;
         std::uint64_t substepCount_{0};
         SimulatorCollision collision_;
         double minCarDistance_{std::numeric_limits<double>::infinity()};

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <ompl/util/ClassForward.h>
@@ -47,12 +48,18 @@ namespace ompl_pushr
         std::vector<std::vector<Pose2>> blockPoses;  ///< [sample][block]
     };
 
-    /** \brief The outcome of one trial, with the paper's metrics (Sec. V-A). */
+    /** \brief The outcome of one trial, with the paper's metrics (Sec. V-A).
+
+        Success, as judged here: every block ends within goalTolerance (0.1 m) of its goal, and no contact
+        that fails a trial happened (car-car, car-wall, car-obstacle or block-block; failsTrial()). The
+        paper's definition is the first half; the original's simulation had neither walls nor block
+        physics, and its success test looked at the cars only (docs/original-pushr.md §7). */
     struct TrialMetrics
     {
-        /** \brief Every block ends within goalTolerance of its goal, and no collision happened. */
+        /** \brief Every block ends within goalTolerance of its goal, and no failing contact happened. */
         bool success{false};
-        /** \brief Two robots' bodies overlapped (or a robot hit a static obstacle); the trial ended there. */
+        /** \brief A failing contact happened (two car bodies, a car and a wall or obstacle, two blocks); the
+            trial ended there. */
         bool collision{false};
         /** \brief The time limit came before every robot finished its plan. */
         bool timeout{false};
@@ -72,8 +79,13 @@ namespace ompl_pushr
         std::vector<Pose2> finalBlockPoses;
         /** \brief Simulated seconds. */
         double duration{0.0};
-        /** \brief The first collision (time NaN and robots -1 without one; robotB -1 for an obstacle). */
+        /** \brief The first collision of a car (time NaN and robots -1 without one; carB -1 for an obstacle
+            or a wall). */
         SimulatorCollision firstCollision;
+        /** \brief Every contact episode of the trial (Simulator::contactEvents()). */
+        std::vector<ContactEvent> contacts;
+        /** \brief The first contact that failed the trial, when collision is set. */
+        std::optional<ContactEvent> failingContact;
         /** \brief Physics steps with a numerically degenerate contact (should be 0). */
         std::size_t unresolvedContacts{0};
         /** \brief Filled when TrialOptions::recordTrace is set. */
