@@ -89,12 +89,13 @@ TEST_F(PipelineCommands, BadScenarioExitsOneAndLeavesNoFile)
     EXPECT_FALSE(fs::exists(plan));
 }
 
-TEST_F(PipelineCommands, UnwritableOutputIsAnInputError)
+TEST_F(PipelineCommands, UnwritableOutputIsAUsageErrorBeforePlanning)
 {
     const CommandRun result =
         run({"plan", scenarioFile("ex1"), "-o", (directory_ / "no/such/dir/plan.json").string()});
-    EXPECT_EQ(result.exitCode, 1) << result.err;
-    EXPECT_NE(result.err.find("cannot be written"), std::string::npos) << result.err;
+    EXPECT_EQ(result.exitCode, 2) << result.err;
+    EXPECT_NE(result.err.find("does not exist"), std::string::npos) << result.err;
+    EXPECT_EQ(result.out, "");  // refused before any planning
 }
 
 TEST_F(PipelineCommands, BadOptionValuesAreUsageErrors)

@@ -336,7 +336,7 @@ TEST(ScenarioErrors, BadObstacles)
 
     const InputError car = errorFor(kFormatB + "obstacles: [{circle: [4, 0, 0.3]}]\n");
     EXPECT_EQ(car.key(), "car2");
-    EXPECT_TRUE(has(car.problem(), "car starts inside obstacles[0]"));
+    EXPECT_TRUE(has(car.problem(), "the car's footprint at its start overlaps obstacles[0]")) << car.problem();
 }
 
 TEST(ScenarioErrors, BadBlockSize)

@@ -285,12 +285,21 @@ TEST(ScenarioLoader, FormatAIgnoresTaskKeysWithAWarning)
     EXPECT_EQ(warnings[1].rfind("task1: ignored", 0), 0u);
 }
 
-TEST(ScenarioLoader, WarnsAboutCarsStartingOnTopOfEachOther)
+TEST(ScenarioLoader, RejectsCarsStartingOnTopOfEachOther)
 {
-    std::vector<std::string> warnings;
-    parseScenario(replaced(kFormatA, "start: [4, 0, 1.5708]", "start: [0.2, 0, 1.5708]"), "close.yaml", &warnings);
-    ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_NE(warnings[0].find("car2: starts 0.2 m from car1"), std::string::npos) << warnings[0];
+    // 0.2 m apart side by side: two 0.35 m wide MuSHR footprints overlap, which no planner could start from.
+    try
+    {
+        parseScenario(replaced(kFormatA, "start: [4, 0, 1.5708]", "start: [0.2, 0, 1.5708]"), "close.yaml");
+        FAIL() << "overlapping cars were accepted";
+    }
+    catch (const InputError &error)
+    {
+        EXPECT_EQ(error.key(), "car2");
+        EXPECT_NE(error.problem().find("overlaps car1's"), std::string::npos) << error.what();
+    }
+    // 0.4 m apart they clear each other.
+    EXPECT_NO_THROW(parseScenario(replaced(kFormatA, "start: [4, 0, 1.5708]", "start: [0.4, 0, 1.5708]"), "apart.yaml"));
 }
 
 TEST(ScenarioLoader, ReadsBlockSizeAndObstacles)

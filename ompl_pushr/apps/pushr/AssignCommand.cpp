@@ -1,6 +1,5 @@
 // pushr assign: ECBS-TA task assignment on a PuSHR scenario (in rounds) or on an ECBS-TA instance of
 // the original library (one shot), printing the assignment, its cost, the grid paths and the runtime.
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -8,14 +7,16 @@
 #include <nlohmann/json.hpp>
 #include <ompl/base/PlannerTerminationCondition.h>
 
-#include "CliSupport.h"
+#include "CommandLine.h"
 #include "Commands.h"
 #include "ompl_pushr/assignment/AssignmentRanking.h"
 #include "ompl_pushr/assignment/ECBSTA.h"
 #include "ompl_pushr/assignment/ScenarioAssignment.h"
 #include "ompl_pushr/io/EcbsTaFormat.h"
 #include "ompl_pushr/io/InputError.h"
+#include "ompl_pushr/io/InputFile.h"
 #include "ompl_pushr/io/ScenarioLoader.h"
+#include "ompl_pushr/plan/TimeLimit.h"
 
 namespace po = boost::program_options;
 
@@ -34,14 +35,39 @@ namespace ompl_pushr::cli
             std::string outputPath;
         };
 
-        std::string readText(const std::string &path)
+        /** How many assignments rankAssignments() would list: per round, which min(n, left) robots take
+            which of the blocks left, in order (a double, since it overflows anything else). */
+        double assignmentCount(std::size_t robots, std::size_t blocks)
         {
-            std::ifstream in(path);
-            if (!in)
-                throw InputError(path, "", "cannot open the file");
-            std::ostringstream text;
-            text << in.rdbuf();
-            return text.str();
+            double count = 1.0;
+            for (std::size_t left = blocks; left > 0 && robots > 0;)
+            {
+                const std::size_t taken = std::min(robots, left);
+                for (std::size_t k = 0; k < taken; ++k)  // C(n, taken) * P(left, taken)
+                    count *= static_cast<double>(robots - k) / static_cast<double>(k + 1) *
+                             static_cast<double>(left - k);
+                left -= taken;
+            }
+            return count;
+        }
+
+        /** Refuses --cell-size and --rank values the scenario cannot take (usage errors). */
+        void checkScenarioOptions(const Scenario &scenario, const AssignSettings &settings)
+        {
+            if (settings.cellSize > 0.0)
+                if (const std::string problem = gridLimitProblem(scenario.bounds, settings.cellSize,
+                                                                 scenario.robotCount(), scenario.blockCount());
+                    !problem.empty())
+                {
+                    std::ostringstream value;
+                    value << settings.cellSize;
+                    throw po::error("--cell-size " + value.str() + ": " + problem);
+                }
+            const double assignments = assignmentCount(scenario.robotCount(), scenario.blockCount());
+            if (settings.rank && assignments > static_cast<double>(limits::kMaxRankedAssignments))
+                throw po::error("--rank: " + scenario.name + " has about " + std::to_string(assignments) +
+                                " assignments, more than the limit of " +
+                                std::to_string(limits::kMaxRankedAssignments) + " that can be ranked");
         }
 
         nlohmann::json pathsJson(const std::vector<std::vector<GridCell>> &paths)
@@ -70,14 +96,14 @@ namespace ompl_pushr::cli
             return status == PlanningStatus::Solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNotSolved);
         }
 
-        int assignInstance(const std::string &path, const std::string &text, const AssignSettings &settings)
+        int assignInstance(const std::string &path, const std::string &text, const AssignSettings &settings,
+                           const ompl::base::PlannerTerminationCondition &ptc)
         {
             const EcbsTaInstance instance = parseEcbsTaInstance(text, path);
             const bool goalWaitsFree = settings.objective != "rest-time";
             ECBSTA solver(instance.toProblem(goalWaitsFree));
             solver.setSuboptimality(settings.w);
-            const TaskAssignmentSolution solution =
-                solver.solve(ompl::base::timedPlannerTerminationCondition(settings.timeLimit));
+            const TaskAssignmentSolution solution = solver.solve(ptc);
             const std::vector<GridCell> goals = instance.goals();
             if (!settings.outputPath.empty() && solution.solved())
                 writeEcbsTaOutput(settings.outputPath, solution);
@@ -147,18 +173,19 @@ namespace ompl_pushr::cli
             return exitCodeOf(solution.status);
         }
 
-        int assignPushrScenario(const std::string &path, const AssignSettings &settings)
+        int assignPushrScenario(const std::string &path, const std::string &text, const AssignSettings &settings,
+                                const ompl::base::PlannerTerminationCondition &ptc)
         {
-            const Scenario scenario = loadScenario(path);
+            const Scenario scenario = parseScenario(text, path);
+            checkScenarioOptions(scenario, settings);
             AssignmentOptions options;
             options.suboptimality = settings.w;
             options.cellSize = settings.cellSize;
             options.goalWaitsFree = settings.objective == "original";
-            const ScenarioAssignment result =
-                assignScenario(scenario, options, ompl::base::timedPlannerTerminationCondition(settings.timeLimit));
+            const ScenarioAssignment result = assignScenario(scenario, options, ptc);
             std::vector<RankedAssignment> ranking;
             if (settings.rank)
-                ranking = rankAssignments(scenario, options);
+                ranking = rankAssignments(scenario, options, limits::kMaxRankedAssignments);
             const auto robotName = [&](std::size_t i) { return scenario.robots[i].name; };
             const auto blockName = [&](int j)
             {
@@ -261,57 +288,46 @@ namespace ompl_pushr::cli
     int runAssign(const std::vector<std::string> &arguments)
     {
         AssignSettings settings;
-        po::options_description visible(
-            "usage: pushr assign INPUT.yaml [--w 1.3] [--time-limit S] [--json]\n\n"
-            "ECBS-TA task assignment. INPUT is a PuSHR scenario (blocks are assigned in rounds, each "
-            "block a task [block cell, goal cell] on a grid of 1/scale m cells) or an ECBS-TA instance of "
-            "libMultiRobotPlanning (top-level `map` and `agents`; one shot). Exits 3 if not solved");
-        visible.add_options()("help,h", "show this help")("w", po::value(&settings.w)->default_value(1.3),
-                                                          "suboptimality bound (>= 1)")(
-            "time-limit", po::value(&settings.timeLimit)->default_value(30.0), "seconds")(
-            "cell-size", po::value(&settings.cellSize)->default_value(0.0),
-            "grid cell in metres for PuSHR scenarios (0 = 1/scale)")(
-            "objective", po::value(&settings.objective)->default_value("auto"),
-            "rest-time (a robot costs the time it comes to rest), original (waiting at the goal is free, as "
-            "libMultiRobotPlanning), or auto (original for ECBS-TA instances, rest-time for PuSHR "
-            "scenarios)")("rank", "also rank every assignment of a (small) PuSHR scenario by cost")(
-            "output,o", po::value(&settings.outputPath),
-            "ECBS-TA instances: write the solution in the original's YAML schema")(
-            "json", "print one JSON object instead of the text report");
-        po::options_description all;
-        all.add(visible).add_options()("input", po::value<std::string>()->required(), "input file");
+        CommandLine line("assign",
+                         "usage: pushr assign INPUT.yaml [--w 1.3] [--time-limit S] [--json]\n\n"
+                         "ECBS-TA task assignment. INPUT is a PuSHR scenario (blocks are assigned in rounds, each "
+                         "block a task [block cell, goal cell] on a grid of 1/scale m cells) or an ECBS-TA instance of "
+                         "libMultiRobotPlanning (top-level `map` and `agents`; one shot). Exits 3 if not solved");
+        line.number("w", &settings.w, Range<double>::atLeast(1.0), "suboptimality bound (>= 1)");
+        line.timeLimit(&settings.timeLimit, "seconds of the whole run, reading the input included");
+        line.number("cell-size", &settings.cellSize, Range<double>::atLeast(0.0),
+                    "grid cell in metres for PuSHR scenarios (0 = 1/scale)");
+        line.choice("objective", &settings.objective, {"auto", "rest-time", "original"},
+                    "rest-time (a robot costs the time it comes to rest), original (waiting at the goal is free, as "
+                    "libMultiRobotPlanning), or auto (original for ECBS-TA instances, rest-time for PuSHR "
+                    "scenarios)");
+        line.flag("rank", "also rank every assignment of a (small) PuSHR scenario by cost");
+        line.output("output,o", OutputKind::File, "ECBS-TA instances: write the solution in the original's YAML schema",
+                    Presence::Optional);
+        line.flag("json", "print one JSON object instead of the text report");
+        line.input("input", "input file");
 
-        return runGuarded("assign", visible,
+        return runCommand(line, arguments,
                           [&]
                           {
-                              const po::variables_map values = parseArguments(arguments, all, {"input"});
-                              if (values.count("help") != 0)
-                              {
-                                  std::cout << visible << "\n";
-                                  return static_cast<int>(kExitOk);
-                              }
-                              settings.json = values.count("json") != 0;
-                              settings.rank = values.count("rank") != 0;
-                              if (!(settings.w >= 1.0))
-                                  throw po::error("--w must be at least 1");
-                              if (!(settings.timeLimit > 0.0))
-                                  throw po::error("--time-limit must be positive");
-                              if (!(settings.cellSize >= 0.0))
-                                  throw po::error("--cell-size must not be negative");
-                              if (settings.objective != "auto" && settings.objective != "rest-time" &&
-                                  settings.objective != "original")
-                                  throw po::error("--objective must be auto, rest-time or original");
-                              const std::string path = values["input"].as<std::string>();
-                              const std::string text = readText(path);
+                              // The limit covers reading the input and setting the search up too.
+                              const ompl::base::PlannerTerminationCondition ptc =
+                                  timeLimitCondition(settings.timeLimit);
+                              settings.json = line.has("json");
+                              settings.rank = line.has("rank");
+                              settings.outputPath = line.text("output").value_or("");
+                              const std::string path = *line.text("input");
+                              const std::string text =
+                                  readInputFile(path, "a PuSHR scenario or an ECBS-TA instance");
                               if (looksLikeEcbsTaInstance(text))
                               {
                                   if (settings.rank)
                                       throw po::error("--rank needs a PuSHR scenario");
-                                  return assignInstance(path, text, settings);
+                                  return assignInstance(path, text, settings, ptc);
                               }
                               if (!settings.outputPath.empty())
                                   throw po::error("--output needs an ECBS-TA instance");
-                              return assignPushrScenario(path, settings);
+                              return assignPushrScenario(path, text, settings, ptc);
                           });
     }
 }  // namespace ompl_pushr::cli

@@ -2,6 +2,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 add_executable(pushr
     main.cpp
     CliSupport.cpp
+    CommandLine.cpp
     ValidateCommand.cpp
     ClcbsCommand.cpp
     AssignCommand.cpp

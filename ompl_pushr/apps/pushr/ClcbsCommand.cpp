@@ -6,16 +6,15 @@
 #include <nlohmann/json.hpp>
 #include <ompl/base/PlannerTerminationCondition.h>
 
-#include "CliSupport.h"
+#include "CommandLine.h"
 #include "Commands.h"
 #include "ompl_pushr/io/ClcbsInstanceFormat.h"
 #include "ompl_pushr/io/InputError.h"
 #include "ompl_pushr/io/ScenarioJson.h"
 #include "ompl_pushr/multirobot/CLCBSSearch.h"
 #include "ompl_pushr/multirobot/PrioritizedSearch.h"
+#include "ompl_pushr/plan/TimeLimit.h"
 #include "ompl_pushr/plan/PlanValidator.h"
-
-namespace po = boost::program_options;
 
 namespace ompl_pushr::cli
 {
@@ -29,41 +28,33 @@ namespace ompl_pushr::cli
 
     int runClcbs(const std::vector<std::string> &arguments)
     {
-        po::options_description visible(
+        CommandLine line(
+            "clcbs",
             "usage: pushr clcbs INSTANCE.yaml -o SOLUTION.yaml [--time-limit S] [--batch K] [--planner clcbs|pp] "
             "[--json]\n\n"
             "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format) with the original's car, checks the plan "
             "with the independent plan validator and writes it in the original's output schema (makespan and "
             "flowtime in its units: steps * 2.118). Exit 0 solved and validated, 3 timeout or infeasible (no "
             "output file), 4 if the plan fails validation (a planner bug)");
-        visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
-                                                          "solution file to write (only when solved)")(
-            "time-limit", po::value<double>()->default_value(60.0), "seconds of planning")(
-            "batch", po::value<unsigned>()->default_value(CLCBSParameters::originalBenchmark().batchSize),
-            "agents planned jointly per batch; later batches avoid earlier ones (0 = all at once)")(
-            "planner", po::value<std::string>()->default_value("clcbs"), "clcbs or pp (prioritized planning)")(
-            "json", "print one JSON object instead of the summary");
-        po::options_description all;
-        all.add(visible).add_options()("instance", po::value<std::string>()->required(), "instance file");
+        double timeLimit = 60.0;
+        unsigned batch = CLCBSParameters::originalBenchmark().batchSize;
+        std::string planner = "clcbs";
+        line.output("output,o", OutputKind::File, "solution file to write (only when solved)", Presence::Optional);
+        line.timeLimit(&timeLimit, "seconds of the whole run, reading the instance included");
+        line.number("batch", &batch, Range<unsigned>::between(0, static_cast<unsigned>(limits::kMaxRobots)),
+                    "agents planned jointly per batch; later batches avoid earlier ones (0 = all at once)");
+        line.choice("planner", &planner, {"clcbs", "pp"}, "clcbs or pp (prioritized planning)");
+        line.flag("json", "print one JSON object instead of the summary");
+        line.input("instance", "instance file");
 
-        return runGuarded(
-            "clcbs", visible,
+        return runCommand(
+            line, arguments,
             [&]
             {
-                const po::variables_map values = parseArguments(arguments, all, {"instance"});
-                if (values.count("help") != 0)
-                {
-                    std::cout << visible << "\n";
-                    return static_cast<int>(kExitOk);
-                }
-                const std::string path = values["instance"].as<std::string>();
-                const std::string planner = values["planner"].as<std::string>();
-                const double timeLimit = values["time-limit"].as<double>();
-                const bool json = values.count("json") != 0;
-                if (planner != "clcbs" && planner != "pp")
-                    throw po::error("--planner must be clcbs or pp, not '" + planner + "'");
-                if (!(timeLimit > 0.0))
-                    throw po::error("--time-limit must be positive");
+                // The limit covers reading the instance and setting the search up too.
+                const ompl::base::PlannerTerminationCondition ptc = timeLimitCondition(timeLimit);
+                const std::string path = *line.text("instance");
+                const bool json = line.has("json");
 
                 ClcbsInstance instance;
                 try
@@ -81,10 +72,8 @@ namespace ompl_pushr::cli
                     throw;
                 }
                 CLCBSParameters parameters = instance.parameters;
-                parameters.batchSize = values["batch"].as<unsigned>();
+                parameters.batchSize = batch;
 
-                const ompl::base::PlannerTerminationCondition ptc =
-                    ompl::base::timedPlannerTerminationCondition(timeLimit);
                 MultiRobotSolution solution = planner == "clcbs"
                                                   ? CLCBSSearch(instance.problem, parameters).solve(ptc)
                                                   : PrioritizedSearch(instance.problem, parameters).solve(ptc);
@@ -95,8 +84,8 @@ namespace ompl_pushr::cli
                 const bool accepted = solution.solved() && report.valid;
                 const ClcbsStatistics statistics = clcbsStatistics(instance, solution);
 
-                if (accepted && values.count("output") != 0)
-                    writeClcbsSolution(values["output"].as<std::string>(), instance, solution);
+                if (accepted && line.has("output"))
+                    writeClcbsSolution(*line.text("output"), instance, solution);
 
                 if (json)
                 {

@@ -11,9 +11,10 @@ namespace ompl_pushr::cli
     {
         kExitOk = 0,
         kExitInputError = 1,     ///< bad file, bad value, unknown option
-        kExitUsage = 2,          ///< wrong command line
+        kExitUsage = 2,          ///< wrong command line: a bad option value, or an output that would destroy a file
         kExitNotSolved = 3,      ///< planning ended in timeout or infeasibility
-        kExitInternalError = 4,  ///< a bug: please report
+        kExitInternalError = 4,  ///< a bug (please report), or out of memory
+        // 5 is reserved for "the plan is invalid" (pushr check).
     };
 
     /** \brief A subcommand: receives its arguments without the program and command names. */

@@ -10,11 +10,10 @@
 #include <utility>
 #include <vector>
 
-#include "CliSupport.h"
 #include "Commands.h"
+#include "ompl_pushr/io/AtomicFileWriter.h"
 #include "ompl_pushr/io/InputError.h"
-
-namespace po = boost::program_options;
+#include "ompl_pushr/plan/TimeLimit.h"
 
 namespace ompl_pushr::cli
 {
@@ -24,66 +23,34 @@ namespace ompl_pushr::cli
         {
             return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
         }
-
-        /** Adds --time-limit and --assignment. */
-        void addPlannerOptions(po::options_description &options)
-        {
-            options.add_options()("time-limit",
-                                  po::value<double>()->default_value(PushrPlannerParameters{}.totalTimeLimit),
-                                  "wall-clock limit of the planning, seconds")(
-                "assignment", po::value<std::string>()->default_value("ta"),
-                "ta: ECBS-TA assigns the blocks (PuSHR); given: the file's own assignment (format A), or block j "
-                "to robot j mod n (format B)");
-        }
-
-        /** The paper's parameters with the planner options of the command line applied; throws
-            boost::program_options::error on a bad value. */
-        PushrPlannerParameters plannerParameters(const po::variables_map &values)
-        {
-            PushrPlannerParameters parameters;
-            const double timeLimit = values["time-limit"].as<double>();
-            if (!(timeLimit > 0.0) || !std::isfinite(timeLimit))
-                throw po::invalid_option_value("--time-limit " + std::to_string(timeLimit) + " (must be positive)");
-            parameters.totalTimeLimit = timeLimit;
-            parameters.segmentTimeLimit = std::min(parameters.segmentTimeLimit, timeLimit);
-            const std::string assignment = values["assignment"].as<std::string>();
-            if (assignment != "ta" && assignment != "given")
-                throw po::invalid_option_value("--assignment " + assignment + " (must be ta or given)");
-            parameters.useGivenAssignment = assignment == "given";
-            return parameters;
-        }
     }  // namespace
 
-    int runPipelineCommand(const std::string &commandName, const std::vector<std::string> &arguments,
-                           po::options_description &visible, ScenarioArgument scenarioArgument,
+    int runPipelineCommand(CommandLine &line, const std::vector<std::string> &arguments,
+                           ScenarioArgument scenarioArgument,
                            const std::function<int(const PipelineInvocation &)> &body)
     {
-        addPlannerOptions(visible);
-        po::typed_value<std::string> *scenario = po::value<std::string>();
-        if (scenarioArgument == ScenarioArgument::Required)
-            scenario->required();
-        po::options_description all;
-        all.add(visible).add_options()("scenario", scenario, "scenario file");
-
-        return runGuarded(commandName, visible,
+        PushrPlannerParameters defaults;
+        double timeLimit = defaults.totalTimeLimit;
+        std::string assignment = "ta";
+        line.timeLimit(&timeLimit, "seconds of the whole run up to the plan, loading the scenario included");
+        line.choice("assignment", &assignment, {"ta", "given"},
+                    "ta: ECBS-TA assigns the blocks (PuSHR); given: the file's own assignment (format A), or block j "
+                    "to robot j mod n (format B)");
+        line.input("scenario", "scenario file",
+                   scenarioArgument == ScenarioArgument::Required ? Presence::Required : Presence::Optional);
+        return runCommand(line, arguments,
                           [&]
                           {
                               PipelineInvocation invocation;
-                              invocation.values = parseArguments(arguments, all, {"scenario"});
-                              if (invocation.values.count("help") != 0)
-                              {
-                                  std::cout << visible << "\n";
-                                  return static_cast<int>(kExitOk);
-                              }
-                              invocation.json = invocation.values.count("json") != 0;
-                              invocation.parameters = plannerParameters(invocation.values);
+                              invocation.deadline = timeLimitCondition(timeLimit);
+                              invocation.line = &line;
+                              invocation.json = line.has("json");
+                              invocation.parameters.totalTimeLimit = timeLimit;
+                              invocation.parameters.segmentTimeLimit =
+                                  std::min(invocation.parameters.segmentTimeLimit, timeLimit);
+                              invocation.parameters.useGivenAssignment = assignment == "given";
                               return body(invocation);
                           });
-    }
-
-    std::optional<std::string> optionalString(const po::variables_map &values, const std::string &name)
-    {
-        return values.count(name) != 0 ? std::optional<std::string>(values[name].as<std::string>()) : std::nullopt;
     }
 
     std::string paperScenarioName(const std::string &scenarioName)
@@ -106,6 +73,15 @@ namespace ompl_pushr::cli
         return name.empty() ? "block" + std::to_string(block + 1) : name;
     }
 
+    std::vector<std::string> deliveredBlockNames(const Scenario &scenario)
+    {
+        std::vector<std::string> names;
+        for (std::size_t j = 0; j < scenario.blockCount(); ++j)
+            if (isAtGoal(scenario.blocks[j]))
+                names.push_back(blockName(scenario, static_cast<int>(j)));
+        return names;
+    }
+
     std::string describeAssignment(const Scenario &scenario, const Plan &plan, const std::string &indent)
     {
         std::ostringstream out;
@@ -120,6 +96,10 @@ namespace ompl_pushr::cli
                 out << (k == 0 ? "" : ", then ") << blockName(scenario, blocks[k]);
             out << "\n";
         }
+        const std::vector<std::string> delivered = deliveredBlockNames(scenario);
+        for (std::size_t k = 0; k < delivered.size(); ++k)
+            out << (k == 0 ? indent + "already on its goal: " : ", ") << delivered[k]
+                << (k + 1 == delivered.size() ? "\n" : "");
         return out.str();
     }
 
@@ -134,7 +114,10 @@ namespace ompl_pushr::cli
                     blocks.push_back(blockName(scenario, block));
             robots.push_back({{"name", scenario.robots[i].name}, {"blocks", blocks}});
         }
-        return {{"source", plan.assignmentSource}, {"rounds", plan.rounds}, {"robots", robots}};
+        return {{"source", plan.assignmentSource},
+                {"rounds", plan.rounds},
+                {"robots", robots},
+                {"delivered_at_start", deliveredBlockNames(scenario)}};
     }
 
     std::string planStatusName(const Plan &plan)
@@ -203,15 +186,21 @@ namespace ompl_pushr::cli
         return traces;
     }
 
-    std::unique_ptr<AtomicFileWriter> openOutput(const std::string &path, const std::string &option)
+    void writeOutput(const std::string &path, const std::string &option, const std::string &content)
     {
         try
         {
-            return std::make_unique<AtomicFileWriter>(path);
+            AtomicFileWriter writer(path);
+            writer.stream() << content;
+            writer.commit();
+        }
+        catch (const OutputTargetError &)
+        {
+            throw;  // changed since the command line was checked: still a usage error
         }
         catch (const std::runtime_error &e)
         {
-            throw InputError(path, option, "cannot be written");
+            throw InputError(path, option, std::string("cannot be written: ") + e.what());
         }
     }
 

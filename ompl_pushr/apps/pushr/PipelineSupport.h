@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
-#include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
+#include <ompl/base/PlannerTerminationCondition.h>
 
-#include "ompl_pushr/io/AtomicFileWriter.h"
+#include "CommandLine.h"
+
 #include "ompl_pushr/io/PlanSvg.h"
 #include "ompl_pushr/pipeline/PushrPlanner.h"
 #include "ompl_pushr/pipeline/MonteCarloTrials.h"
@@ -28,26 +29,23 @@ namespace ompl_pushr::cli
         Optional
     };
 
-    /** \brief What a pipeline command's body gets: its parsed arguments, whether --json was given, and
-        the planner parameters the options select. */
+    /** \brief What a pipeline command's body gets: its command line, whether --json was given, the
+        planner parameters the options select, and the deadline of --time-limit, which started with
+        the command (loading the scenario counts). */
     struct PipelineInvocation
     {
-        boost::program_options::variables_map values;
+        const CommandLine *line{nullptr};
         bool json{false};
         PushrPlannerParameters parameters;
+        ompl::base::PlannerTerminationCondition deadline{ompl::base::plannerNonTerminatingCondition()};
     };
 
-    /** \brief Runs a pipeline command under runGuarded. \e visible holds the command's own options
-        (including --help and --json); the planner options (--time-limit, --assignment) are appended
-        to it, and a positional "scenario" argument is accepted. Answers --help with \e visible;
-        otherwise calls \e body. A bad planner option value is a usage error (exit 2). */
-    int runPipelineCommand(const std::string &commandName, const std::vector<std::string> &arguments,
-                           boost::program_options::options_description &visible, ScenarioArgument scenarioArgument,
+    /** \brief Runs a pipeline command under runCommand(). \e line holds the command's own options
+        (--json among them); the planner options (--time-limit, --assignment) and a positional
+        "scenario" input are added to it. */
+    int runPipelineCommand(CommandLine &line, const std::vector<std::string> &arguments,
+                           ScenarioArgument scenarioArgument,
                            const std::function<int(const PipelineInvocation &)> &body);
-
-    /** \brief The value of a string option, or std::nullopt when it was not given. */
-    std::optional<std::string> optionalString(const boost::program_options::variables_map &values,
-                                              const std::string &name);
 
     /** \brief The paper's name of a shared scenario ("S4.a" for ex3), or "" for others. */
     std::string paperScenarioName(const std::string &scenarioName);
@@ -55,10 +53,15 @@ namespace ompl_pushr::cli
     /** \brief The block's name in the file ("task2", "block1"). */
     std::string blockName(const Scenario &scenario, int block);
 
-    /** \brief One line per robot: "car1  block3 -> block1" or "car4  (idle)". */
+    /** \brief The blocks that start on their goals (isAtGoal()): delivered without a robot. */
+    std::vector<std::string> deliveredBlockNames(const Scenario &scenario);
+
+    /** \brief One line per robot: "car1  block3 -> block1" or "car4  (idle)", then the blocks that are
+        already on their goals. */
     std::string describeAssignment(const Scenario &scenario, const Plan &plan, const std::string &indent);
 
-    /** \brief {"source", "rounds" (block indices, -1 idle), "robots": [{"name", "blocks": [names]}]}. */
+    /** \brief {"source", "rounds" (block indices, -1 idle), "robots": [{"name", "blocks": [names]}],
+        "delivered_at_start": [names]}. */
     nlohmann::json assignmentJson(const Scenario &scenario, const Plan &plan);
 
     /** \brief The plan's status for the JSON output: "solved", "timeout", "infeasible", or "invalid" for a
@@ -83,9 +86,10 @@ namespace ompl_pushr::cli
     /** \brief The executed poses of a traced trial, for the SVG. */
     ExecutedTraces executedTraces(const TrialTrace &trace);
 
-    /** \brief Opens an output file for atomic writing; a path that cannot be written is bad input
-        (InputError, exit 1) rather than an internal error. */
-    std::unique_ptr<AtomicFileWriter> openOutput(const std::string &path, const std::string &option);
+    /** \brief Writes \e content to an output the command line checked already (atomically; in place for
+        /dev/null or /dev/stdout). A write that fails now (the disk is full, the folder went away) is an
+        InputError naming the option, exit 1. */
+    void writeOutput(const std::string &path, const std::string &option, const std::string &content);
 
     /** \brief A progress callback that redraws "label: done/total" on stderr (only when stderr is a
         terminal does it overwrite the line; otherwise it prints every tenth). */

@@ -6,53 +6,43 @@
 
 #include "Commands.h"
 #include "PipelineSupport.h"
-#include "ompl_pushr/io/AtomicFileWriter.h"
 #include "ompl_pushr/io/PlanJson.h"
 #include "ompl_pushr/io/ScenarioLoader.h"
-
-namespace po = boost::program_options;
 
 namespace ompl_pushr::cli
 {
     int runPlan(const std::vector<std::string> &arguments)
     {
-        po::options_description visible(
+        CommandLine line(
+            "plan",
             "usage: pushr plan SCENARIO.yaml -o PLAN.json [--svg PLAN.svg] [--time-limit S] [--assignment ta|given] "
             "[--json]\n\n"
             "Plans PuSHR on a scenario (task assignment, then CL-CBS to the blocks and CL-CBS pushing them),\n"
             "re-checks every segment with the plan validator and writes the plan; exits 3 if planning fails");
-        visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->required(),
-                                                          "the plan file to write (JSON)")(
-            "svg", po::value<std::string>(), "also draw the plan as SVG")(
-            "json", "print one JSON object instead of the summary");
+        line.output("output,o", OutputKind::File, "the plan file to write (JSON)", Presence::Required);
+        line.output("svg", OutputKind::File, "also draw the plan as SVG", Presence::Optional);
+        line.flag("json", "print one JSON object instead of the summary");
         return runPipelineCommand(
-            "plan", arguments, visible, ScenarioArgument::Required,
+            line, arguments, ScenarioArgument::Required,
             [&](const PipelineInvocation &invocation)
             {
-                const po::variables_map &values = invocation.values;
                 const bool json = invocation.json;
-                const Scenario scenario = loadScenario(values["scenario"].as<std::string>());
-                const std::string outputPath = values["output"].as<std::string>();
-                const std::optional<std::string> svgPath = optionalString(values, "svg");
-                // Opening the writers first reports an unwritable path before minutes of planning.
-                std::unique_ptr<AtomicFileWriter> planWriter = openOutput(outputPath, "--output");
-                std::unique_ptr<AtomicFileWriter> svgWriter = svgPath ? openOutput(*svgPath, "--svg") : nullptr;
+                const Scenario scenario = loadScenario(*line.text("scenario"));
+                const std::string outputPath = *line.text("output");
+                const std::optional<std::string> svgPath = line.text("svg");
 
-                const Plan plan = PushrPlanner(invocation.parameters).plan(scenario);
+                const Plan plan = PushrPlanner(invocation.parameters).plan(scenario, invocation.deadline);
                 const std::string failure = planFailure(plan);
                 nlohmann::json summary = planSummaryJson(scenario, plan);
                 summary["command"] = "plan";
                 summary["scenario"] = scenario.name;
                 summary["message"] = failure.empty() ? plan.message : failure;
-                if (!failure.empty())  // the writers remove their temporaries
+                if (!failure.empty())  // nothing is written
                     return reportPlanFailure("pushr plan", scenario, failure, json, summary);
 
-                planWriter->stream() << toJson(plan).dump(1) << "\n";
-                if (svgWriter)
-                    svgWriter->stream() << renderPlanSvg(scenario, plan);
-                planWriter->commit();
-                if (svgWriter)
-                    svgWriter->commit();
+                writeOutput(outputPath, "--output", toJson(plan).dump(1) + "\n");
+                if (svgPath)
+                    writeOutput(*svgPath, "--svg", renderPlanSvg(scenario, plan));
 
                 summary["output"] = outputPath;
                 summary["svg"] = svgPath ? nlohmann::json(*svgPath) : nlohmann::json(nullptr);

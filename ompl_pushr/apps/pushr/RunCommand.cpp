@@ -9,29 +9,26 @@
 #include "PipelineSupport.h"
 #include "ompl_pushr/io/ScenarioLoader.h"
 
-namespace po = boost::program_options;
-
 namespace ompl_pushr::cli
 {
     int runRun(const std::vector<std::string> &arguments)
     {
-        po::options_description visible(
-            "usage: pushr [run [SCENARIO.yaml]] [--json]\n\n"
-            "PuSHR end to end: ECBS-TA assigns the blocks, CL-CBS plans the approach and the push, the plan\n"
-            "validator re-checks it, and one MPC per robot executes it in the pushing simulator (no start\n"
-            "perturbation). Without a scenario: the bundled paper scenario S4.a (4 robots, 4 blocks)");
-        visible.add_options()("help,h", "show this help")("json", "print one JSON object instead of the account");
+        CommandLine line("run",
+                         "usage: pushr [run [SCENARIO.yaml]] [--json]\n\n"
+                         "PuSHR end to end: ECBS-TA assigns the blocks, CL-CBS plans the approach and the push, the "
+                         "plan\nvalidator re-checks it, and one MPC per robot executes it in the pushing simulator (no "
+                         "start\nperturbation). Without a scenario: the bundled paper scenario S4.a (4 robots, 4 blocks)");
+        line.flag("json", "print one JSON object instead of the account");
         return runPipelineCommand(
-            "run", arguments, visible, ScenarioArgument::Optional,
+            line, arguments, ScenarioArgument::Optional,
             [&](const PipelineInvocation &invocation)
             {
                 const bool json = invocation.json;
-                const std::string path =
-                    optionalString(invocation.values, "scenario").value_or(bundledScenarioDir() + "/ex3.yaml");
+                const std::string path = line.text("scenario").value_or(bundledScenarioDir() + "/ex3.yaml");
                 const Scenario scenario = loadScenario(path);
                 const std::string paper = paperScenarioName(scenario.name);
 
-                const Plan plan = PushrPlanner(invocation.parameters).plan(scenario);
+                const Plan plan = PushrPlanner(invocation.parameters).plan(scenario, invocation.deadline);
                 const std::string failure = planFailure(plan);
                 nlohmann::json result = {{"command", "run"},
                                          {"scenario", scenario.name},
@@ -67,7 +64,9 @@ namespace ompl_pushr::cli
                 std::cout << "PuSHR: " << scenario.robotCount() << " robots push " << scenario.blockCount()
                           << " blocks to their goals  (" << scenario.name
                           << (paper.empty() ? "" : ", paper scenario " + paper) << ")\n\n"
-                          << "  assignment    " << (plan.assignmentSource == "given" ? "given by the file" : "ECBS-TA")
+                          << "  assignment    " << (plan.assignmentSource == "given"  ? "given by the file"
+                                                 : plan.assignmentSource == "none" ? "none needed"
+                                                                                   : "ECBS-TA")
                           << ", " << plan.rounds.size() << " round" << (plan.rounds.size() == 1 ? "" : "s") << "\n"
                           << describeAssignment(scenario, plan, "                ") << "  planning      "
                           << std::setprecision(3) << plan.planningTime << " s  (" << plan.segments.size()

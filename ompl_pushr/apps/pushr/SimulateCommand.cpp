@@ -11,16 +11,18 @@
 #include "PipelineSupport.h"
 #include "ompl_pushr/io/ScenarioLoader.h"
 
-namespace po = boost::program_options;
-
 namespace ompl_pushr::cli
 {
     namespace
     {
-        std::string meanStd(double mean, double deviation, const char *unit)
+        /** "mean ± std unit", or why there is none. */
+        std::string meanStd(double mean, double deviation, const char *unit, const MonteCarloSummary &summary,
+                            const Scenario &scenario)
         {
             if (!std::isfinite(mean))
-                return "n/a (no successful trial)";
+                return summary.successes == 0        ? "n/a (no successful trial)"
+                       : scenario.robotCount() == 1 ? "n/a (a single robot)"
+                                                    : "n/a";
             std::ostringstream out;
             out << std::fixed << std::setprecision(2) << mean << " ± " << deviation << " " << unit;
             return out.str();
@@ -29,54 +31,39 @@ namespace ompl_pushr::cli
 
     int runSimulate(const std::vector<std::string> &arguments)
     {
-        po::options_description visible(
+        CommandLine line(
+            "simulate",
             "usage: pushr simulate SCENARIO.yaml [--trials N] [--seed S] [--jobs J] [--perturb R] [--svg RUN.svg] "
             "[--json]\n\n"
             "Plans PuSHR once, then runs N simulated trials of the plan (one MPC per robot, quasistatic block\n"
             "pushing), each with every robot's start moved uniformly within R metres (the paper's Sec. V-A);\n"
             "prints the success rate, makespan and minimum distance (mean ± std over successful trials)");
-        MonteCarloOptions defaults;
-        visible.add_options()("help,h", "show this help")(
-            "trials", po::value<std::size_t>()->default_value(defaults.trials), "number of trials")(
-            "seed", po::value<std::uint64_t>()->default_value(defaults.seed), "base seed of the perturbations")(
-            "jobs", po::value<unsigned>()->default_value(1), "trials run in parallel")(
-            "perturb", po::value<double>()->default_value(defaults.perturbRadius), "start perturbation radius, metres")(
-            "speed-gain", po::value<double>()->default_value(1.0), "actuation error: applied / commanded speed")(
-            "steering-offset", po::value<double>()->default_value(0.0), "actuation error: steering offset, rad")(
-            "command-delay", po::value<unsigned>()->default_value(0), "actuation error: delay, control periods")(
-            "svg", po::value<std::string>(), "draw the plan and the executed trial 1 as SVG")(
-            "json", "print one JSON object instead of the summary");
+        MonteCarloOptions options;
+        ActuationError actuation;
+        line.number("trials", &options.trials, Range<std::size_t>::between(1, limits::kMaxTrials), "number of trials");
+        line.number("seed", &options.seed, Range<std::uint64_t>::atLeast(0), "base seed of the perturbations");
+        line.jobs(&options.jobs, "trials run in parallel");
+        line.number("perturb", &options.perturbRadius, Range<double>::between(0.0, 1.0),
+                    "start perturbation radius, metres");
+        line.number("speed-gain", &actuation.speedGain, Range<double>::aboveUpTo(0.0, 10.0),
+                    "actuation error: applied / commanded speed");
+        line.number("steering-offset", &actuation.steeringOffset, Range<double>::between(-0.5, 0.5),
+                    "actuation error: steering offset, rad");
+        line.number("command-delay", &actuation.commandDelay, Range<unsigned>::between(0, 100),
+                    "actuation error: delay, control periods");
+        line.output("svg", OutputKind::File, "draw the plan and the executed trial 1 as SVG", Presence::Optional);
+        line.flag("json", "print one JSON object instead of the summary");
         return runPipelineCommand(
-            "simulate", arguments, visible, ScenarioArgument::Required,
+            line, arguments, ScenarioArgument::Required,
             [&](const PipelineInvocation &invocation)
             {
-                const po::variables_map &values = invocation.values;
-                MonteCarloOptions options;
-                options.trials = values["trials"].as<std::size_t>();
-                options.seed = values["seed"].as<std::uint64_t>();
-                options.jobs = values["jobs"].as<unsigned>();
-                options.perturbRadius = values["perturb"].as<double>();
-                if (options.trials == 0)
-                    throw po::invalid_option_value("--trials 0 (must be at least 1)");
-                if (options.jobs == 0)
-                    throw po::invalid_option_value("--jobs 0 (must be at least 1)");
-                if (!(options.perturbRadius >= 0.0) || !std::isfinite(options.perturbRadius))
-                    throw po::invalid_option_value("--perturb (must be a non-negative number of metres)");
-                ActuationError actuation;
-                actuation.speedGain = values["speed-gain"].as<double>();
-                actuation.steeringOffset = values["steering-offset"].as<double>();
-                actuation.commandDelay = values["command-delay"].as<unsigned>();
-                if (!(actuation.speedGain > 0.0) || !std::isfinite(actuation.speedGain) ||
-                    !std::isfinite(actuation.steeringOffset))
-                    throw po::invalid_option_value("--speed-gain / --steering-offset (must be finite, gain positive)");
                 options.trial.actuation = {actuation};
-
-                const Scenario scenario = loadScenario(values["scenario"].as<std::string>());
-                const std::optional<std::string> svgPath = optionalString(values, "svg");
-                std::unique_ptr<AtomicFileWriter> svgWriter = svgPath ? openOutput(*svgPath, "--svg") : nullptr;
+                options.keepResults = false;  // memory independent of --trials
+                const Scenario scenario = loadScenario(*line.text("scenario"));
+                const std::optional<std::string> svgPath = line.text("svg");
 
                 std::cerr << "pushr simulate: planning " << scenario.name << "...\n";
-                const Plan plan = PushrPlanner(invocation.parameters).plan(scenario);
+                const Plan plan = PushrPlanner(invocation.parameters).plan(scenario, invocation.deadline);
                 const nlohmann::json planJson = planSummaryJson(scenario, plan);
                 const std::string failure = planFailure(plan);
                 if (!failure.empty())
@@ -86,15 +73,14 @@ namespace ompl_pushr::cli
                                               {"plan", planJson},
                                               {"message", failure}});
 
-                if (svgWriter)
+                if (svgPath)
                     options.traceTrial = 0;
                 options.progress = stderrProgress("pushr simulate: " + scenario.name);
                 const MonteCarloSummary summary = runTrials(plan, scenario, options);
-                if (svgWriter)
+                if (svgPath)
                 {
-                    const ExecutedTraces traces = executedTraces(summary.results.front().metrics.trace);
-                    svgWriter->stream() << renderPlanSvg(scenario, plan, &traces);
-                    svgWriter->commit();
+                    const ExecutedTraces traces = executedTraces(summary.traced->metrics.trace);
+                    writeOutput(*svgPath, "--svg", renderPlanSvg(scenario, plan, &traces));
                 }
 
                 if (invocation.json)
@@ -119,8 +105,9 @@ namespace ompl_pushr::cli
                           << "  success rate   " << summary.successRate << " (" << summary.successes << "/"
                           << summary.trials << "; " << summary.collisions << " collisions, " << summary.timeouts
                           << " timeouts)\n"
-                          << "  makespan       " << meanStd(summary.makespanMean, summary.makespanStd, "s") << "\n"
-                          << "  min distance   " << meanStd(summary.minDistanceMean, summary.minDistanceStd, "m")
+                          << "  makespan       " << meanStd(summary.makespanMean, summary.makespanStd, "s", summary, scenario) << "\n"
+                          << "  min distance   "
+                          << meanStd(summary.minDistanceMean, summary.minDistanceStd, "m", summary, scenario)
                           << "\n"
                           << "  worst block    " << std::setprecision(3) << summary.worstBlockError
                           << " m from its goal\n";

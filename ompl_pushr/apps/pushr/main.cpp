@@ -8,6 +8,7 @@
 #include <ompl/util/Console.h>
 
 #include "Commands.h"
+#include "ompl_pushr/io/AtomicFileWriter.h"
 
 namespace ompl_pushr::cli
 {
@@ -40,6 +41,8 @@ int main(int argc, char **argv)
 {
     using namespace ompl_pushr::cli;
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    // An interrupt while an output is being written leaves neither a partial file nor a temporary.
+    ompl_pushr::removeTemporariesOnSignals();
     std::vector<std::string> arguments(argv + 1, argv + argc);
     if (arguments.empty())
     {

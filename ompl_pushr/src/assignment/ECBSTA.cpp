@@ -222,7 +222,7 @@ namespace ompl_pushr
                     solution.lowerBound = reportedBound_;
                     return;
                 }
-                raiseThreshold(static_cast<long>(std::floor(w_ * static_cast<double>(focalBase) + 1e-9)));
+                raiseThreshold(focalThreshold(w_, focalBase, kNoBound - 1));
                 if (focal_.empty())
                 {
                     // Only the next assignment can be within the bound now.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "ompl_pushr/validity/Collision2D.h"
@@ -29,9 +30,24 @@ namespace ompl_pushr
     {
         if (!(cellSize > 0.0) || !std::isfinite(cellSize))
             throw std::invalid_argument("GridMap::covering: cell size must be positive and finite");
+        const double cells = coveringCellCount(bounds, cellSize);
+        if (!(cells <= static_cast<double>(std::numeric_limits<int>::max())))
+            throw std::invalid_argument("GridMap::covering: the workspace needs " + std::to_string(cells) +
+                                        " cells of " + std::to_string(cellSize) + " m");
         GridMap frame(0, 0, cellSize, bounds.minX, bounds.minY);
         const GridCell last = frame.cellOf(bounds.maxX, bounds.maxY);
         return GridMap(last.x + 1, last.y + 1, cellSize, bounds.minX, bounds.minY);
+    }
+
+    double GridMap::coveringCellCount(const WorkspaceBounds &bounds, double cellSize)
+    {
+        // cellOf()'s floor with its rounding guard, in doubles so that nothing overflows.
+        const auto cellsAlong = [cellSize](double extent)
+        {
+            const double scaled = extent / cellSize;
+            return std::floor(scaled + 1e-9 * std::max(1.0, std::abs(scaled))) + 1.0;
+        };
+        return cellsAlong(bounds.maxX - bounds.minX) * cellsAlong(bounds.maxY - bounds.minY);
     }
 
     void GridMap::setBlocked(const GridCell &cell, bool blocked)

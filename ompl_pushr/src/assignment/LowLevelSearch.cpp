@@ -224,8 +224,7 @@ namespace ompl_pushr::ecbsta
             const SearchNode &node = nodes[static_cast<std::size_t>(id)];
             return std::make_tuple(node.conflicts, node.f, !node.terminal, -node.time, id);
         };
-        const auto boundOf = [&](int fmin)
-        { return static_cast<int>(std::floor(request.suboptimality * fmin + 1e-9)); };
+        const auto boundOf = [&](int fmin) { return focalThreshold(request.suboptimality, fmin, INT_MAX / 2); };
         int fmin = startH;
         int bound = boundOf(fmin);
 

@@ -5,12 +5,22 @@
 #include <algorithm>
 #include <array>
 #include <climits>
+#include <cmath>
 #include <memory>
 #include <utility>
 #include <vector>
 
 namespace ompl_pushr::ecbsta
 {
+    /** The focal threshold floor(w * base) of a bounded-suboptimal search, saturated at \e ceiling: a
+        huge w (1e9 and beyond) admits everything instead of overflowing into a negative bound. */
+    template <typename Integer>
+    Integer focalThreshold(double w, Integer base, Integer ceiling)
+    {
+        const double threshold = std::floor(w * static_cast<double>(base) + 1e-9);
+        return threshold >= static_cast<double>(ceiling) ? ceiling : static_cast<Integer>(threshold);
+    }
+
     /** A task in cell indices, with what the heuristic needs precomputed. */
     struct TaskCells
     {

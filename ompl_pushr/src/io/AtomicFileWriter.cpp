@@ -1,20 +1,92 @@
 #include "ompl_pushr/io/AtomicFileWriter.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <mutex>
 #include <stdexcept>
+#include <vector>
 
-#include <unistd.h>
+#include "detail/TemporaryRegistry.h"
 
 namespace ompl_pushr
 {
-    AtomicFileWriter::AtomicFileWriter(std::string path)
-      : path_(std::move(path)), temporaryPath_(path_ + ".tmp." + std::to_string(::getpid()))
+    namespace
     {
-        out_.open(temporaryPath_, std::ios::out | std::ios::trunc);
-        if (!out_)
-            throw std::runtime_error(path_ + ": cannot open for writing: " + std::strerror(errno));
+        namespace fs = std::filesystem;
+
+        /** Keeps "." + name + ".tmp.XXXXXX" within the 255 bytes a file name may have. */
+        constexpr std::size_t kMaxNameInTemporary = 200;
+
+        /** The process umask, read without changing it (umask() itself is a set-and-get, racy with
+            threads that create files). */
+        mode_t currentUmask()
+        {
+            std::FILE *status = std::fopen("/proc/self/status", "r");
+            unsigned value = 022;
+            if (status != nullptr)
+            {
+                char line[256];
+                while (std::fgets(line, sizeof line, status) != nullptr)
+                    if (std::sscanf(line, "Umask: %o", &value) == 1)
+                        break;
+                std::fclose(status);
+            }
+            return static_cast<mode_t>(value);
+        }
+
+        /** The mode the output should end up with: the replaced file's, or what creating it would give. */
+        mode_t outputMode(const std::string &target)
+        {
+            struct stat status{};
+            if (::stat(target.c_str(), &status) == 0)
+                return status.st_mode & 07777;
+            return 0666 & ~currentUmask();
+        }
+
+        std::runtime_error writeError(const std::string &path, const std::string &what)
+        {
+            return std::runtime_error(path + ": " + what + ": " + std::strerror(errno));
+        }
+    }  // namespace
+
+    AtomicFileWriter::AtomicFileWriter(std::string path)
+      : path_(std::move(path)), target_(resolveOutputFile(path_, "output"))
+    {
+        if (target_.mode == OutputMode::InPlace)
+        {
+            // Appending leaves a device or a stream as it is (no truncation, no rename).
+            out_.open(target_.path, std::ios::out | std::ios::app);
+            if (!out_)
+                throw writeError(path_, "cannot open for writing");
+            return;
+        }
+        const fs::path target(target_.path);
+        const std::string name = target.filename().string().substr(0, kMaxNameInTemporary);
+        std::string pattern = (target.parent_path() / ("." + name + ".tmp.XXXXXX")).string();
+        std::vector<char> buffer(pattern.begin(), pattern.end());
+        buffer.push_back('\0');
+        const int fd = ::mkstemp(buffer.data());  // a fresh, exclusively created name
+        if (fd < 0)
+            throw writeError(path_, "cannot create a temporary file beside it");
+        temporaryPath_ = buffer.data();
+        registrySlot_ = detail::registerTemporary(temporaryPath_.c_str());
+        const bool moded = ::fchmod(fd, outputMode(target_.path)) == 0;
+        ::close(fd);
+        if (moded)
+            out_.open(temporaryPath_, std::ios::out | std::ios::trunc);
+        if (!moded || !out_)
+        {
+            const std::runtime_error error = writeError(path_, "cannot write a temporary file beside it");
+            discardTemporary();
+            throw error;
+        }
     }
 
     AtomicFileWriter::~AtomicFileWriter()
@@ -22,8 +94,18 @@ namespace ompl_pushr
         if (!committed_)
         {
             out_.close();
-            std::remove(temporaryPath_.c_str());
+            discardTemporary();
         }
+    }
+
+    void AtomicFileWriter::discardTemporary()
+    {
+        if (temporaryPath_.empty())
+            return;
+        ::unlink(temporaryPath_.c_str());
+        detail::unregisterTemporary(registrySlot_);
+        registrySlot_ = -1;
+        temporaryPath_.clear();
     }
 
     void AtomicFileWriter::commit()
@@ -31,11 +113,22 @@ namespace ompl_pushr
         out_.flush();
         const bool written = static_cast<bool>(out_);
         out_.close();
-        if (!written || std::rename(temporaryPath_.c_str(), path_.c_str()) != 0)
+        if (target_.mode == OutputMode::InPlace)
         {
-            std::remove(temporaryPath_.c_str());
-            throw std::runtime_error(path_ + ": cannot write: " + std::strerror(errno));
+            if (!written)
+                throw writeError(path_, "cannot write");
+            committed_ = true;
+            return;
         }
+        if (!written || std::rename(temporaryPath_.c_str(), target_.path.c_str()) != 0)
+        {
+            const std::runtime_error error = writeError(path_, "cannot write");
+            discardTemporary();
+            throw error;
+        }
+        detail::unregisterTemporary(registrySlot_);
+        registrySlot_ = -1;
+        temporaryPath_.clear();
         committed_ = true;
     }
 
@@ -44,5 +137,52 @@ namespace ompl_pushr
         AtomicFileWriter writer(path);
         writer.stream() << content;
         writer.commit();
+    }
+
+    namespace
+    {
+        constexpr int kCleanedSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE};
+        struct sigaction previousActions[NSIG];
+
+        void removeTemporariesAndPassOn(int signal, siginfo_t *info, void *context)
+        {
+            detail::unlinkLiveTemporaries();
+            const struct sigaction &previous = previousActions[signal];
+            if ((previous.sa_flags & SA_SIGINFO) != 0 && previous.sa_sigaction != nullptr)
+                return previous.sa_sigaction(signal, info, context);
+            if ((previous.sa_flags & SA_SIGINFO) == 0 && previous.sa_handler != SIG_DFL &&
+                previous.sa_handler != SIG_IGN)
+                return previous.sa_handler(signal);
+            // The default action: restore it and raise again; the signal is blocked while this handler
+            // runs, so it is delivered (and ends the process) as soon as the handler returns.
+            struct sigaction defaults{};
+            defaults.sa_handler = SIG_DFL;
+            sigemptyset(&defaults.sa_mask);
+            ::sigaction(signal, &defaults, nullptr);
+            ::raise(signal);
+        }
+    }  // namespace
+
+    void removeTemporariesOnSignals()
+    {
+        static std::once_flag installed;
+        std::call_once(installed,
+                       []
+                       {
+                           for (const int signal : kCleanedSignals)
+                           {
+                               struct sigaction current{};
+                               if (::sigaction(signal, nullptr, &current) != 0)
+                                   continue;
+                               if ((current.sa_flags & SA_SIGINFO) == 0 && current.sa_handler == SIG_IGN)
+                                   continue;  // nohup and friends: stay ignored
+                               previousActions[signal] = current;
+                               struct sigaction handler{};
+                               handler.sa_sigaction = removeTemporariesAndPassOn;
+                               handler.sa_flags = SA_SIGINFO | SA_RESTART;
+                               sigemptyset(&handler.sa_mask);
+                               ::sigaction(signal, &handler, nullptr);
+                           }
+                       });
     }
 }  // namespace ompl_pushr

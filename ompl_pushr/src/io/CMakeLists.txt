@@ -3,6 +3,8 @@ ompl_pushr_add_library(io
     INCLUDE_DIR ${OMPL_PUSHR_CORE_INCLUDE_DIR}
     SOURCES
         InputError.cpp
+        InputFile.cpp
+        OutputTarget.cpp
         AtomicFileWriter.cpp
         ScenarioLoader.cpp
         ScenarioJson.cpp
@@ -13,5 +15,6 @@ ompl_pushr_add_library(io
         ClcbsInstanceFormat.cpp
         MPCParametersYaml.cpp
         detail/YamlReading.cpp
+        detail/TemporaryRegistry.cpp
     DEPENDS
         ompl_pushr::plan ompl_pushr::assignment ompl_pushr::multirobot ompl_pushr::control yaml-cpp nlohmann_json::nlohmann_json)

@@ -13,6 +13,8 @@
 #include "detail/YamlReading.h"
 #include "ompl_pushr/io/AtomicFileWriter.h"
 #include "ompl_pushr/io/InputError.h"
+#include "ompl_pushr/io/InputFile.h"
+#include "ompl_pushr/io/ResourceLimits.h"
 
 namespace ompl_pushr
 {
@@ -30,8 +32,6 @@ namespace ompl_pushr
     {
         using namespace detail;
 
-        /** The benchmark's largest file (300 x 300, 100 agents, 100 obstacles) is 10 kB. */
-        constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
         constexpr double kBoundsTolerance = 1e-9;
 
         class InstanceReader
@@ -69,23 +69,10 @@ namespace ompl_pushr
 
             YAML::Node load() const
             {
-                namespace fs = std::filesystem;
-                std::error_code error;
-                const fs::file_status status = fs::status(path_, error);
-                if (error || !fs::exists(status))
-                    fail("", "no such file");
-                if (fs::is_directory(status))
-                    fail("", "is a directory, not a CL-CBS instance");
-                const std::uintmax_t size = fs::file_size(path_, error);
-                if (!error && size > kMaxFileBytes)
-                    fail("", "too large for a CL-CBS instance", std::to_string(size) + " bytes");
+                const std::string text = readInputFile(path_, "a CL-CBS instance");
                 try
                 {
-                    return YAML::LoadFile(path_);
-                }
-                catch (const YAML::BadFile &)
-                {
-                    fail("", std::string("cannot be read: ") + std::strerror(errno));
+                    return YAML::Load(text);
                 }
                 catch (const YAML::Exception &e)
                 {
@@ -149,8 +136,14 @@ namespace ompl_pushr
                 requireOnlyKeys(map, "map", {"dimensions", "obstacles"});
                 const std::vector<double> dimensions = numbers(require(map, "dimensions", "map"), "map.dimensions", 2);
                 for (std::size_t i = 0; i < 2; ++i)
+                {
                     if (!(dimensions[i] > 0.0))
                         fail(elementKey("map.dimensions", i), "must be positive", formatNumber(dimensions[i]));
+                    if (dimensions[i] > limits::kMaxCoordinate)
+                        fail(elementKey("map.dimensions", i),
+                             "is beyond the coordinate limit of " + formatNumber(limits::kMaxCoordinate) + " m",
+                             formatNumber(dimensions[i]));
+                }
                 instance.width = dimensions[0];
                 instance.height = dimensions[1];
 
@@ -175,6 +168,20 @@ namespace ompl_pushr
                 }
             }
 
+            /** CL-CBS keeps a 2-D heuristic grid of the map, one cell per step length, per agent. */
+            void checkWorkload(const ClcbsInstance &instance, std::size_t agents) const
+            {
+                const double cells = std::ceil(instance.width / ClcbsOriginalCar::kStepLength) *
+                                     std::ceil(instance.height / ClcbsOriginalCar::kStepLength);
+                if (cells * static_cast<double>(agents) > static_cast<double>(limits::kMaxGridWorkload))
+                    fail("agents",
+                         "with a map of " + formatNumber(cells) + " cells of " +
+                             formatNumber(ClcbsOriginalCar::kStepLength) + " m, " + std::to_string(agents) +
+                             " agents need more than the limit of " + std::to_string(limits::kMaxGridWorkload) +
+                             " heuristic cells",
+                         std::to_string(agents) + " agents");
+            }
+
             Pose2 pose(const YAML::Node &node, const std::string &key, const ClcbsInstance &instance) const
             {
                 const std::vector<double> values = numbers(node, key, 3);
@@ -193,6 +200,10 @@ namespace ompl_pushr
                     fail("agents", "expected a list of {name, start, goal}", describeNode(agents));
                 if (agents.size() == 0)
                     fail("agents", "no agents");
+                if (agents.size() > limits::kMaxRobots)
+                    fail("agents", "more than the limit of " + std::to_string(limits::kMaxRobots) + " agents",
+                         std::to_string(agents.size()) + " agents");
+                checkWorkload(instance, agents.size());
                 std::set<std::string> names;
                 for (std::size_t i = 0; i < agents.size(); ++i)
                 {

@@ -13,14 +13,14 @@
 #include "detail/YamlReading.h"
 #include "ompl_pushr/io/AtomicFileWriter.h"
 #include "ompl_pushr/io/InputError.h"
+#include "ompl_pushr/io/InputFile.h"
+#include "ompl_pushr/io/ResourceLimits.h"
 
 namespace ompl_pushr
 {
     namespace
     {
-        /** The largest benchmark instance is ~100 kB; anything this large is not an instance. */
-        constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
-        /** Larger maps than this are typos (and the solver's limit is 2^21 cells). */
+        /** Larger sides than this are typos; the area is limited by limits::kMaxGridCells. */
         constexpr int kMaxDimension = 1 << 12;
 
         class Reader
@@ -116,6 +116,31 @@ namespace ompl_pushr
             std::string file_;
         };
 
+        /** ECBS-TA keeps a distance table of the whole map per goal and a cost per agent and goal. */
+        void checkWorkload(const EcbsTaInstance &instance, const Reader &reader)
+        {
+            const std::size_t goals = instance.goals().size();
+            if (goals > limits::kMaxBlocks)
+                reader.error("agents", "name more than the limit of " + std::to_string(limits::kMaxBlocks) + " goals",
+                             std::to_string(goals) + " goals");
+            std::size_t pairs = 0;
+            for (const EcbsTaAgent &agent : instance.agents)
+                pairs += agent.potentialGoals.size();
+            if (pairs > limits::kMaxAssignmentPairs)
+                reader.error("agents",
+                             "offer " + std::to_string(pairs) +
+                                 " agent-goal pairs to the assignment, more than the limit of " +
+                                 std::to_string(limits::kMaxAssignmentPairs),
+                             std::to_string(pairs) + " pairs");
+            const std::size_t cells = static_cast<std::size_t>(instance.width) * instance.height;
+            if (cells * goals > limits::kMaxGridWorkload)
+                reader.error("agents",
+                             std::to_string(goals) + " goals on a map of " + std::to_string(cells) +
+                                 " cells need more than the limit of " + std::to_string(limits::kMaxGridWorkload) +
+                                 " cells of distance tables",
+                             std::to_string(goals) + " goals");
+        }
+
         std::string stemOf(const std::string &path)
         {
             return std::filesystem::path(path).stem().string();
@@ -194,6 +219,11 @@ namespace ompl_pushr
         if (instance.width < 1 || instance.height < 1 || instance.width > kMaxDimension ||
             instance.height > kMaxDimension)
             reader.error("map.dimensions", "must be between 1 and " + std::to_string(kMaxDimension), dimensions);
+        if (static_cast<std::size_t>(instance.width) * static_cast<std::size_t>(instance.height) > limits::kMaxGridCells)
+            reader.error("map.dimensions",
+                         "make " + std::to_string(static_cast<std::size_t>(instance.width) * instance.height) +
+                             " cells, more than the limit of " + std::to_string(limits::kMaxGridCells),
+                         dimensions);
         const YAML::Node obstacles = map["obstacles"];
         if (obstacles.IsDefined() && !obstacles.IsNull())
         {
@@ -211,6 +241,9 @@ namespace ompl_pushr
         const YAML::Node agents = reader.require(root, "agents", "");
         if (!agents.IsSequence() || agents.size() == 0)
             reader.error("agents", "must be a non-empty list", agents);
+        if (agents.size() > limits::kMaxRobots)
+            reader.error("agents", "more than the limit of " + std::to_string(limits::kMaxRobots) + " agents",
+                         std::to_string(agents.size()) + " agents");
         std::map<GridCell, std::size_t> agentAtStart;
         for (std::size_t i = 0; i < agents.size(); ++i)
         {
@@ -252,23 +285,13 @@ namespace ompl_pushr
             }
             instance.agents.push_back(std::move(agent));
         }
+        checkWorkload(instance, reader);
         return instance;
     }
 
     EcbsTaInstance loadEcbsTaInstance(const std::string &path)
     {
-        std::error_code error;
-        const auto size = std::filesystem::file_size(path, error);
-        if (error)
-            throw InputError(path, "", "cannot read the file: " + error.message());
-        if (size > kMaxFileBytes)
-            throw InputError(path, "", "file too large for an ECBS-TA instance", std::to_string(size) + " bytes");
-        std::ifstream in(path);
-        if (!in)
-            throw InputError(path, "", "cannot open the file");
-        std::ostringstream text;
-        text << in.rdbuf();
-        return parseEcbsTaInstance(text.str(), path);
+        return parseEcbsTaInstance(readInputFile(path, "an ECBS-TA instance"), path);
     }
 
     bool looksLikeEcbsTaInstance(const std::string &yamlText)

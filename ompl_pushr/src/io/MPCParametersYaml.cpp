@@ -11,14 +11,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include "ompl_pushr/io/InputError.h"
+#include "ompl_pushr/io/InputFile.h"
 
 namespace ompl_pushr
 {
     namespace
     {
-        /** A parameter file is a few hundred bytes; anything this large is not one. */
-        constexpr std::streamoff kMaxFileBytes = 1 << 20;
-
         std::string quoted(const YAML::Node &node)
         {
             if (node.IsScalar())
@@ -202,16 +200,7 @@ namespace ompl_pushr
 
     MPCParameters loadMPCParameters(const std::string &path)
     {
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw InputError(path, "", "cannot be opened");
-        in.seekg(0, std::ios::end);
-        if (in.tellg() > kMaxFileBytes)
-            throw InputError(path, "", "is too large for an MPC parameter file");
-        in.seekg(0, std::ios::beg);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return parseMPCParameters(text.str(), path);
+        return parseMPCParameters(readInputFile(path, "an MPC parameter file"), path);
     }
 
     std::string mpcParametersToYaml(const MPCParameters &p)

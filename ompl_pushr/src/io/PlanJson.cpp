@@ -7,6 +7,7 @@
 
 #include "ompl_pushr/io/AtomicFileWriter.h"
 #include "ompl_pushr/io/InputError.h"
+#include "ompl_pushr/io/InputFile.h"
 
 namespace ompl_pushr
 {
@@ -402,15 +403,11 @@ namespace ompl_pushr
 
     Plan readPlanJson(const std::string &path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw InputError(path, "", "cannot open the plan file");
-        std::stringstream text;
-        text << in.rdbuf();
+        const std::string text = readInputFile(path, "a plan file");
         nlohmann::json json;
         try
         {
-            json = nlohmann::json::parse(text.str());
+            json = nlohmann::json::parse(text);
         }
         catch (const nlohmann::json::parse_error &e)
         {

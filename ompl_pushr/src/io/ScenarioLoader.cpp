@@ -16,6 +16,10 @@
 
 #include "detail/YamlReading.h"
 #include "ompl_pushr/io/InputError.h"
+#include "ompl_pushr/io/InputFile.h"
+#include "ompl_pushr/io/ResourceLimits.h"
+#include "ompl_pushr/assignment/GridMap.h"
+#include "ompl_pushr/validity/Collision2D.h"
 #include "ompl_pushr/validity/Footprint.h"
 
 namespace ompl_pushr
@@ -24,12 +28,21 @@ namespace ompl_pushr
     {
         using namespace detail;
 
-        /** Scenario files are a few hundred bytes; anything this large is not one. */
-        constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
         /** Poses exactly on the border are legal (the original's starts are); rounding must not reject them. */
         constexpr double kBoundsTolerance = 1e-9;
         /** Counts beyond this are typos, and looping up to them would be slow. */
         constexpr double kMaxCount = 1e6;
+
+        /** The car footprint the start checks use: the planners' default car (PushrPlannerParameters). */
+        Footprint startCheckFootprint()
+        {
+            return Footprint::mushrCar();
+        }
+
+        OrientedBox blockBox(const Block &block, const Pose2 &pose)
+        {
+            return {pose.x, pose.y, pose.yaw, 0.5 * block.size, 0.5 * block.size};
+        }
 
         const std::set<std::string> kHeaderKeys = {"num_agent",  "num_task",   "num_waypoint", "scale",
                                                    "minx",       "miny",       "maxx",         "maxy",
@@ -221,6 +234,9 @@ namespace ompl_pushr
                 const std::size_t robotCount = count(required(root, "num_agent", ""), "num_agent");
                 if (robotCount == 0)
                     fail("num_agent", "must be at least 1: a scenario needs robots", "0");
+                if (robotCount > limits::kMaxRobots)
+                    fail("num_agent", "is more than the limit of " + std::to_string(limits::kMaxRobots) + " robots",
+                         std::to_string(robotCount));
                 if (robotCount > cars_.size())
                     fail("num_agent",
                          "is larger than the number of car entries given (" + std::to_string(cars_.size()) + ")",
@@ -244,6 +260,7 @@ namespace ompl_pushr
 
                 readObstacles(root, scenario);
                 checkPlacement(scenario);
+                checkGridWorkload(scenario);
                 return scenario;
             }
 
@@ -336,6 +353,7 @@ namespace ompl_pushr
                     fail("maxy", "must be greater than miny = " + formatNumber(bounds_.minY) + " (inverted bounds)",
                          describeNode(root["maxy"]));
                 scenario.bounds = bounds_;
+                checkWorkspaceSize(root, scenario.scale);
 
                 if (const YAML::Node randomness = root["randomness"]; randomness.IsDefined())
                 {
@@ -354,6 +372,25 @@ namespace ompl_pushr
                     blockSize_ = positiveNumber(size, "block_size");
                 if (const YAML::Node waypoints = root["num_waypoint"]; waypoints.IsDefined())
                     waypointCount_ = count(waypoints, "num_waypoint");
+            }
+
+            /** The coordinate limit, the scale range and the size of the grid the planners build. */
+            void checkWorkspaceSize(const YAML::Node &root, double scale) const
+            {
+                for (const char *key : {"minx", "miny", "maxx", "maxy"})
+                {
+                    const double value = number(root[key], key);
+                    if (std::abs(value) > limits::kMaxCoordinate)
+                        fail(key, "lies beyond the coordinate limit of +-" + formatNumber(limits::kMaxCoordinate) + " m",
+                             describeNode(root[key]));
+                }
+                if (scale < limits::kMinScale || scale > limits::kMaxScale)
+                    fail("scale",
+                         "must lie in [" + formatNumber(limits::kMinScale) + ", " + formatNumber(limits::kMaxScale) +
+                             "] (grid cells per metre and CL-CBS steps per second)",
+                         describeNode(root["scale"]));
+                if (const std::string problem = gridLimitProblem(bounds_, 1.0 / scale, 0, 0); !problem.empty())
+                    fail("scale", problem + "; use a smaller scale or workspace", describeNode(root["scale"]));
             }
 
             /** Sorts the top-level keys into header keys, numbered cars and tasks, and unknown keys. */
@@ -436,6 +473,10 @@ namespace ompl_pushr
                              "has " + std::to_string(poseCount) + " poses but num_waypoint is " +
                                  std::to_string(*waypointCount_),
                              describeNode(waypoints));
+                    if (scenario.blocks.size() + poseCount / 2 > limits::kMaxBlocks)
+                        fail(path,
+                             "brings the blocks to more than the limit of " + std::to_string(limits::kMaxBlocks),
+                             std::to_string(scenario.blocks.size() + poseCount / 2) + " blocks");
                     std::vector<int> pushed;
                     for (std::size_t i = 0; i < poseCount; i += 2)
                     {
@@ -467,6 +508,9 @@ namespace ompl_pushr
                 const std::size_t taskCount = count(required(root, "num_task", ""), "num_task");
                 if (taskCount == 0)
                     fail("num_task", "must be at least 1: a scenario needs blocks", "0");
+                if (taskCount > limits::kMaxBlocks)
+                    fail("num_task", "is more than the limit of " + std::to_string(limits::kMaxBlocks) + " blocks",
+                         std::to_string(taskCount));
                 if (taskCount > tasks_.size())
                     fail("num_task",
                          "is larger than the number of task entries given (" + std::to_string(tasks_.size()) + ")",
@@ -545,6 +589,22 @@ namespace ompl_pushr
                 }
             }
 
+            void checkGridWorkload(const Scenario &scenario) const
+            {
+                const std::size_t pairs = scenario.robotCount() * scenario.blockCount();
+                if (pairs > limits::kMaxAssignmentPairs)
+                    fail("num_agent",
+                         std::to_string(scenario.robotCount()) + " robots and " +
+                             std::to_string(scenario.blockCount()) + " blocks make " + std::to_string(pairs) +
+                             " robot-block pairs for the task assignment, more than the limit of " +
+                             std::to_string(limits::kMaxAssignmentPairs),
+                         std::to_string(scenario.robotCount()));
+                if (const std::string problem = gridLimitProblem(scenario.bounds, 1.0 / scenario.scale,
+                                                                 scenario.robotCount(), scenario.blockCount());
+                    !problem.empty())
+                    fail("scale", problem + "; use a smaller scale or workspace", formatNumber(scenario.scale));
+            }
+
             /** The obstacle a point lies in, as its key, or an empty string. */
             std::string obstacleAt(const Scenario &scenario, double x, double y) const
             {
@@ -593,22 +653,54 @@ namespace ompl_pushr
                         fail(origins_[j].goalKey, "block goal lies inside " + obstacle,
                              describeNode(origins_[j].goalNode));
                 }
-                const double carWidth = 2.0 * Footprint::mushrCar().halfWidth;
+                for (std::size_t j = 0; j < blocks.size(); ++j)
+                    if (isAtGoal(blocks[j]))
+                        warn(origins_[j].startKey, "the block starts on its goal (within " +
+                                                       formatNumber(kBlockGoalTolerance) +
+                                                       " m): it counts as delivered and no robot pushes it");
+                checkCarStarts(scenario);
+            }
+
+            /** No car may start overlapping an obstacle, another car or a block (its footprint as the
+                planners' default car). */
+            void checkCarStarts(const Scenario &scenario) const
+            {
+                const Footprint car = startCheckFootprint();
                 const auto &robots = scenario.robots;
                 for (std::size_t k = 0; k < robots.size(); ++k)
                 {
-                    if (const std::string obstacle = obstacleAt(scenario, robots[k].start.x, robots[k].start.y);
-                        !obstacle.empty())
-                        fail(robots[k].name, "car starts inside " + obstacle);
+                    const Pose2 &start = robots[k].start;
+                    if (const std::string obstacle = obstacleOverlapping(scenario, car.at(start)); !obstacle.empty())
+                        fail(robots[k].name, "the car's footprint at its start overlaps " + obstacle,
+                             describePose(start));
                     for (std::size_t i = 0; i < k; ++i)
-                    {
-                        const double apart = distanceXY(robots[i].start, robots[k].start);
-                        if (apart < carWidth)
-                            warn(robots[k].name, "starts " + formatNumber(apart) + " m from " + robots[i].name +
-                                                     "; MuSHR footprints (" + formatNumber(carWidth) +
-                                                     " m wide) would overlap");
-                    }
+                        if (footprintsOverlap(car, robots[i].start, car, start))
+                            fail(robots[k].name,
+                                 "the car's footprint at its start overlaps " + robots[i].name + "'s (" +
+                                     formatNumber(car.length()) + " x " + formatNumber(2.0 * car.halfWidth) + " m)",
+                                 describePose(start));
+                    for (std::size_t j = 0; j < scenario.blocks.size(); ++j)
+                        if (overlaps(car.at(start), blockBox(scenario.blocks[j], scenario.blocks[j].start)))
+                            fail(robots[k].name, "the car starts on the block of " + origins_[j].startKey,
+                                 describePose(start));
                 }
+            }
+
+            static std::string describePose(const Pose2 &pose)
+            {
+                return "[" + formatNumber(pose.x) + ", " + formatNumber(pose.y) + ", " + formatNumber(pose.yaw) + "]";
+            }
+
+            /** The first obstacle a box overlaps, as its key, or an empty string. */
+            std::string obstacleOverlapping(const Scenario &scenario, const OrientedBox &box) const
+            {
+                for (std::size_t i = 0; i < scenario.boxObstacles.size(); ++i)
+                    if (overlaps(box, scenario.boxObstacles[i]))
+                        return obstacleKeys_[i];
+                for (std::size_t i = 0; i < scenario.circleObstacles.size(); ++i)
+                    if (overlaps(box, scenario.circleObstacles[i]))
+                        return circleKeys_[i];
+                return "";
             }
 
             std::string source_;
@@ -636,24 +728,26 @@ namespace ompl_pushr
         return scenario;
     }
 
+    std::string gridLimitProblem(const WorkspaceBounds &bounds, double cellSize, std::size_t robots,
+                                 std::size_t blocks)
+    {
+        const double cells = GridMap::coveringCellCount(bounds, cellSize);
+        const std::string grid = "makes a grid of " + detail::formatNumber(cells) + " cells of " + detail::formatNumber(cellSize) +
+                                 " m over the " + detail::formatNumber(bounds.width()) + " x " +
+                                 detail::formatNumber(bounds.height()) + " m workspace";
+        if (!(cells <= static_cast<double>(limits::kMaxGridCells)))
+            return grid + ", more than the limit of " + std::to_string(limits::kMaxGridCells);
+        // ECBS-TA keeps a distance table of the whole grid per task cell, CL-CBS a heuristic grid per robot.
+        const double tables = static_cast<double>(robots + 2 * blocks);
+        if (cells * tables > static_cast<double>(limits::kMaxGridWorkload))
+            return grid + "; for " + std::to_string(robots) + " robots and " + std::to_string(blocks) +
+                   " blocks the planners would keep " + detail::formatNumber(cells * tables) +
+                   " cells of tables, more than the limit of " + std::to_string(limits::kMaxGridWorkload);
+        return "";
+    }
+
     Scenario loadScenario(const std::string &path, std::vector<std::string> *warnings)
     {
-        std::error_code error;
-        const auto status = std::filesystem::status(path, error);
-        if (!std::filesystem::exists(status))
-            throw InputError(path, "", "no such file");
-        if (std::filesystem::is_directory(status))
-            throw InputError(path, "", "is a directory, not a scenario file");
-        const auto size = std::filesystem::file_size(path, error);
-        if (!error && size > kMaxFileBytes)
-            throw InputError(path, "", "too large for a scenario file", std::to_string(size) + " bytes");
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw InputError(path, "", std::string("cannot be opened: ") + std::strerror(errno));
-        std::ostringstream text;
-        text << in.rdbuf();
-        if (in.bad())
-            throw InputError(path, "", std::string("cannot be read: ") + std::strerror(errno));
-        return parseScenario(text.str(), path, warnings);
+        return parseScenario(readInputFile(path, "a scenario file"), path, warnings);
     }
 }  // namespace ompl_pushr

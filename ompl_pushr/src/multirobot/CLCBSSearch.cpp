@@ -6,6 +6,7 @@
 
 #include "detail/GroupedSearch.h"
 #include "detail/PlanningContext.h"
+#include "ompl_pushr/plan/TimeLimit.h"
 
 namespace ompl_pushr
 {
@@ -34,6 +35,6 @@ namespace ompl_pushr
 
     MultiRobotSolution CLCBSSearch::solve(double timeLimit)
     {
-        return solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
+        return solve(timeLimitCondition(timeLimit));
     }
 }  // namespace ompl_pushr

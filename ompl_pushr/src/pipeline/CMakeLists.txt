@@ -3,6 +3,7 @@
 ompl_pushr_add_library(pipeline
     INCLUDE_DIR ${OMPL_PUSHR_CORE_INCLUDE_DIR}
     SOURCES
+        PendingBlocks.cpp
         PushrPlanner.cpp
         MonteCarloTrials.cpp
     DEPENDS

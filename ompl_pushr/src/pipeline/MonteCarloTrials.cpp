@@ -5,11 +5,15 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 #include <tuple>
+
+#include <ompl/util/Console.h>
 
 namespace ompl_pushr
 {
@@ -23,21 +27,93 @@ namespace ompl_pushr
             return value ^ (value >> 31);
         }
 
-        /** Mean and sample standard deviation (0 for one value, NaN for none). */
-        std::pair<double, double> meanAndStd(const std::vector<double> &values)
+        /** Trials aggregated per chunk of a study: bounded memory, and the figures folded in trial order. */
+        constexpr std::size_t kTrialsPerChunk = 4096;
+
+        /** Mean and sample standard deviation of values added one at a time (Welford): 0 for one value,
+            NaN for none. */
+        class RunningMoments
         {
-            if (values.empty())
-                return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-            double sum = 0.0;
-            for (double v : values)
-                sum += v;
-            const double mean = sum / static_cast<double>(values.size());
-            if (values.size() == 1)
-                return {mean, 0.0};
-            double squares = 0.0;
-            for (double v : values)
-                squares += (v - mean) * (v - mean);
-            return {mean, std::sqrt(squares / static_cast<double>(values.size() - 1))};
+        public:
+            void add(double value)
+            {
+                ++count_;
+                const double delta = value - mean_;
+                mean_ += delta / static_cast<double>(count_);
+                squares_ += delta * (value - mean_);
+            }
+
+            std::pair<double, double> meanAndStd() const
+            {
+                if (count_ == 0)
+                    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+                return {mean_, count_ == 1 ? 0.0 : std::sqrt(squares_ / static_cast<double>(count_ - 1))};
+            }
+
+        private:
+            std::size_t count_{0};
+            double mean_{0.0};
+            double squares_{0.0};
+        };
+
+        /** The paper's figures of a study, from the trials in index order. */
+        class TrialStatistics
+        {
+        public:
+            void add(const TrialMetrics &metrics)
+            {
+                ++summary_.trials;
+                summary_.collisions += metrics.collision ? 1 : 0;
+                summary_.timeouts += metrics.timeout ? 1 : 0;
+                for (double error : metrics.blockErrors)
+                    summary_.worstBlockError = std::max(summary_.worstBlockError, error);
+                if (!metrics.success)
+                    return;
+                ++summary_.successes;
+                makespans_.add(metrics.makespan);
+                // With one robot the minimum distance is undefined (infinite); it stays out of the mean.
+                if (std::isfinite(metrics.minDistance))
+                    minDistances_.add(metrics.minDistance);
+            }
+
+            MonteCarloSummary summary() const
+            {
+                MonteCarloSummary summary = summary_;
+                summary.successRate = summary.trials == 0 ? 0.0
+                                                          : static_cast<double>(summary.successes) /
+                                                                static_cast<double>(summary.trials);
+                std::tie(summary.makespanMean, summary.makespanStd) = makespans_.meanAndStd();
+                std::tie(summary.minDistanceMean, summary.minDistanceStd) = minDistances_.meanAndStd();
+                return summary;
+            }
+
+        private:
+            MonteCarloSummary summary_;
+            RunningMoments makespans_;
+            RunningMoments minDistances_;
+        };
+
+        /** Runs \e work on up to \e jobs threads (the calling thread if none can be started) and waits. */
+        void runOnThreads(unsigned jobs, const std::function<void()> &work)
+        {
+            std::vector<std::thread> workers;
+            for (unsigned j = 0; j < jobs && jobs > 1; ++j)
+            {
+                try
+                {
+                    workers.emplace_back(work);
+                }
+                catch (const std::system_error &e)
+                {
+                    OMPL_WARN("runTrials: started %zu of %u worker threads (%s); going on with those",
+                              workers.size(), jobs, e.what());
+                    break;
+                }
+            }
+            if (workers.empty())
+                work();
+            for (std::thread &worker : workers)
+                worker.join();
         }
 
         /** The environment the MPCs keep to: the scenario's static world with the plan's bounds policy. */
@@ -60,29 +136,10 @@ namespace ompl_pushr
 
     MonteCarloSummary summarizeTrials(std::vector<MonteCarloTrial> results)
     {
-        MonteCarloSummary summary;
-        summary.trials = results.size();
-        std::vector<double> makespans;
-        std::vector<double> minDistances;
+        TrialStatistics statistics;
         for (const MonteCarloTrial &trial : results)
-        {
-            const TrialMetrics &metrics = trial.metrics;
-            summary.collisions += metrics.collision ? 1 : 0;
-            summary.timeouts += metrics.timeout ? 1 : 0;
-            for (double error : metrics.blockErrors)
-                summary.worstBlockError = std::max(summary.worstBlockError, error);
-            if (!metrics.success)
-                continue;
-            ++summary.successes;
-            makespans.push_back(metrics.makespan);
-            // With one robot the minimum distance is undefined (infinite); it stays out of the mean.
-            if (std::isfinite(metrics.minDistance))
-                minDistances.push_back(metrics.minDistance);
-        }
-        summary.successRate =
-            summary.trials == 0 ? 0.0 : static_cast<double>(summary.successes) / static_cast<double>(summary.trials);
-        std::tie(summary.makespanMean, summary.makespanStd) = meanAndStd(makespans);
-        std::tie(summary.minDistanceMean, summary.minDistanceStd) = meanAndStd(minDistances);
+            statistics.add(trial.metrics);
+        MonteCarloSummary summary = statistics.summary();
         summary.results = std::move(results);
         return summary;
     }
@@ -108,56 +165,67 @@ namespace ompl_pushr
         }
         const std::vector<Pose2> planStarts = runner.planStarts();
 
-        std::vector<MonteCarloTrial> results(options.trials);
-        std::atomic<std::size_t> next{0};
+        unsigned jobs = options.jobs == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options.jobs;
+        jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, options.trials)));
+        TrialStatistics statistics;
+        std::vector<MonteCarloTrial> kept;
+        std::optional<MonteCarloTrial> traced;
         std::size_t finished = 0;
         std::mutex progressMutex;
         std::exception_ptr failure;
-        auto work = [&]
+        for (std::size_t first = 0; first < options.trials && !failure; first += kTrialsPerChunk)
         {
-            for (std::size_t k = next++; k < options.trials; k = next++)
+            const std::size_t count = std::min(kTrialsPerChunk, options.trials - first);
+            std::vector<MonteCarloTrial> chunk(count);
+            std::atomic<std::size_t> next{0};
+            auto work = [&]
             {
-                try
+                for (std::size_t c = next++; c < count; c = next++)
                 {
-                    MonteCarloTrial &trial = results[k];
-                    trial.index = k;
-                    trial.seed = trialSeed(options.seed, k);
-                    trial.starts = perturbStarts(planStarts, options.perturbRadius, options.perturbYaw, trial.seed);
-                    const TrialRunner &use =
-                        tracingRunner && static_cast<long>(k) == options.traceTrial ? *tracingRunner : runner;
-                    trial.metrics = use.run(trial.starts, trial.seed);
-                }
-                catch (...)
-                {
+                    const std::size_t k = first + c;
+                    try
+                    {
+                        MonteCarloTrial &trial = chunk[c];
+                        trial.index = k;
+                        trial.seed = trialSeed(options.seed, k);
+                        trial.starts =
+                            perturbStarts(planStarts, options.perturbRadius, options.perturbYaw, trial.seed);
+                        const TrialRunner &use =
+                            tracingRunner && static_cast<long>(k) == options.traceTrial ? *tracingRunner : runner;
+                        trial.metrics = use.run(trial.starts, trial.seed);
+                    }
+                    catch (...)
+                    {
+                        std::lock_guard<std::mutex> lock(progressMutex);
+                        if (!failure)
+                            failure = std::current_exception();
+                        next = count;  // stop the other workers too
+                        return;
+                    }
                     std::lock_guard<std::mutex> lock(progressMutex);
-                    if (!failure)
-                        failure = std::current_exception();
-                    next = options.trials;  // stop the other workers too
-                    return;
+                    ++finished;
+                    if (options.progress)
+                        options.progress(finished, options.trials);
                 }
-                std::lock_guard<std::mutex> lock(progressMutex);
-                ++finished;
-                if (options.progress)
-                    options.progress(finished, options.trials);
+            };
+            runOnThreads(std::min<unsigned>(jobs, static_cast<unsigned>(count)), work);
+            if (failure)
+                break;
+            for (MonteCarloTrial &trial : chunk)
+            {
+                statistics.add(trial.metrics);
+                if (static_cast<long>(trial.index) == options.traceTrial)
+                    traced = trial;
+                if (options.keepResults)
+                    kept.push_back(std::move(trial));
             }
-        };
-
-        unsigned jobs = options.jobs == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options.jobs;
-        jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, options.trials)));
-        if (jobs <= 1)
-            work();
-        else
-        {
-            std::vector<std::thread> workers;
-            for (unsigned j = 0; j < jobs; ++j)
-                workers.emplace_back(work);
-            for (std::thread &worker : workers)
-                worker.join();
         }
         if (failure)
             std::rethrow_exception(failure);
 
-        MonteCarloSummary summary = summarizeTrials(std::move(results));
+        MonteCarloSummary summary = statistics.summary();
+        summary.results = std::move(kept);
+        summary.traced = std::move(traced);
         summary.runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         return summary;
     }

@@ -13,6 +13,8 @@
 
 #include "ompl_pushr/assignment/ScenarioAssignment.h"
 #include "ompl_pushr/multirobot/CLCBSSearch.h"
+#include "ompl_pushr/pipeline/PendingBlocks.h"
+#include "ompl_pushr/plan/TimeLimit.h"
 
 namespace ompl_pushr
 {
@@ -315,7 +317,7 @@ namespace ompl_pushr
                 for (double length : candidates)
                 {
                     const ob::PlannerTerminationCondition soloPtc =
-                        ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(p.soloTimeLimit));
+                        ob::plannerOrTerminationCondition(ptc, timeLimitCondition(p.soloTimeLimit));
                     durations.push_back(
                         soloDuration(request, i, offsetAlongHeading(*contacts[i], -length), parameters, soloPtc) +
                         length / request.problem.speed);
@@ -377,10 +379,14 @@ namespace ompl_pushr
 
     Plan PushrPlanner::plan(const Scenario &scenario, const ob::PlannerTerminationCondition &ptc) const
     {
+        // Blocks that start on their goals are done: plan the others around them.
+        if (const PendingScenario pending = pendingBlocks(scenario); !pending.delivered.empty())
+            return pending.scenario.blocks.empty() ? nothingToMovePlan(scenario)
+                                                   : withOriginalBlocks(plan(pending.scenario, ptc), pending);
         const Clock::time_point started = Clock::now();
         const PushrPlannerParameters &p = parameters_;
         const ob::PlannerTerminationCondition total =
-            ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(p.totalTimeLimit));
+            ob::plannerOrTerminationCondition(ptc, timeLimitCondition(p.totalTimeLimit));
         const std::size_t n = scenario.robotCount();
 
         Plan plan;
@@ -487,7 +493,7 @@ namespace ompl_pushr
             if (!validated)
             {
                 const ob::PlannerTerminationCondition segmentPtc =
-                    ob::plannerOrTerminationCondition(total, ob::timedPlannerTerminationCondition(p.segmentTimeLimit));
+                    ob::plannerOrTerminationCondition(total, timeLimitCondition(p.segmentTimeLimit));
                 result = clcbsSegment(request, request.search, segmentPtc);
                 if (result.status != PlanningStatus::Solved)
                 {

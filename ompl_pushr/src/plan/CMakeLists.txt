@@ -5,6 +5,7 @@ ompl_pushr_add_library(plan
         MultiRobotProblem.cpp
         PlanValidator.cpp
         Plan.cpp
+        TimeLimit.cpp
     DEPENDS
         ompl_pushr::validity
         fcl)

@@ -514,40 +514,57 @@ namespace ompl_pushr
                 std::vector<std::size_t> cursors(robots, 0);
                 std::vector<Pose2> poses(robots);
                 std::vector<char> inContact(robots * robots, 0);
+                std::vector<std::pair<std::size_t, std::size_t>> contacts;  // pairs overlapping at the last instant
+                std::vector<std::size_t> byX;
+                for (std::size_t i = 0; i < robots; ++i)
+                    if (!timelines_[i].empty())
+                        byX.push_back(i);
+                if (byX.size() < 2)
+                    return;
+                const double overlapReach = 2.0 * *std::max_element(boundingRadii_.begin(), boundingRadii_.end());
                 const fcl::CollisionRequestd request;
                 for (const double time : instants)
                 {
-                    for (std::size_t i = 0; i < robots; ++i)
-                        if (!timelines_[i].empty())
-                            poses[i] = timelines_[i].poseAt(time, cursors[i]);
-                    for (std::size_t i = 0; i < robots; ++i)
-                    {
-                        if (timelines_[i].empty())
-                            continue;
-                        for (std::size_t j = i + 1; j < robots; ++j)
+                    for (const std::size_t i : byX)
+                        poses[i] = timelines_[i].poseAt(time, cursors[i]);
+                    // A sweep along x: a pair further apart in x than both the overlap reach and the closest
+                    // distance so far can neither overlap nor lower minRobotDistance, so the result is the
+                    // all-pairs one at O(n log n + close pairs) instead of O(n^2) per instant.
+                    std::sort(byX.begin(), byX.end(), [&](std::size_t a, std::size_t b)
+                              { return poses[a].x < poses[b].x || (poses[a].x == poses[b].x && a < b); });
+                    std::vector<std::pair<std::size_t, std::size_t>> overlapping;
+                    for (std::size_t a = 0; a < byX.size(); ++a)
+                        for (std::size_t b = a + 1; b < byX.size(); ++b)
                         {
-                            if (timelines_[j].empty())
-                                continue;
+                            if (poses[byX[b]].x - poses[byX[a]].x > std::max(overlapReach, report_.minRobotDistance))
+                                break;
+                            const std::size_t i = std::min(byX[a], byX[b]);
+                            const std::size_t j = std::max(byX[a], byX[b]);
                             const double distance = distanceXY(poses[i], poses[j]);
                             report_.minRobotDistance = std::min(report_.minRobotDistance, distance);
-                            bool overlap = false;
-                            if (distance <= boundingRadii_[i] + boundingRadii_[j])
-                            {
-                                fcl::CollisionResultd result;
-                                overlap = fcl::collide(footprintShapes_[i].get(), footprintTransform(i, poses[i]),
-                                                       footprintShapes_[j].get(), footprintTransform(j, poses[j]),
-                                                       request, result) > 0;
-                            }
-                            char &contact = inContact[i * robots + j];
-                            if (overlap && contact == 0)
-                                add(PlanViolationKind::RobotOverlap,
-                                    "robots " + std::to_string(i) + " and " + std::to_string(j) +
-                                        format(", t = %.3f s: footprints overlap at (%.3f, %.3f) and ", time,
-                                               poses[i].x, poses[i].y) +
-                                        format("(%.3f, %.3f), %.3f m apart", poses[j].x, poses[j].y, distance));
-                            contact = overlap ? 1 : 0;
+                            if (distance > boundingRadii_[i] + boundingRadii_[j])
+                                continue;
+                            fcl::CollisionResultd result;
+                            if (fcl::collide(footprintShapes_[i].get(), footprintTransform(i, poses[i]),
+                                             footprintShapes_[j].get(), footprintTransform(j, poses[j]), request,
+                                             result) > 0)
+                                overlapping.emplace_back(i, j);
                         }
-                    }
+                    // Report the overlaps that start now, in robot order.
+                    std::sort(overlapping.begin(), overlapping.end());
+                    for (const auto &[i, j] : overlapping)
+                        if (inContact[i * robots + j] == 0)
+                            add(PlanViolationKind::RobotOverlap,
+                                "robots " + std::to_string(i) + " and " + std::to_string(j) +
+                                    format(", t = %.3f s: footprints overlap at (%.3f, %.3f) and ", time, poses[i].x,
+                                           poses[i].y) +
+                                    format("(%.3f, %.3f), %.3f m apart", poses[j].x, poses[j].y,
+                                           distanceXY(poses[i], poses[j])));
+                    for (const auto &[i, j] : contacts)
+                        inContact[i * robots + j] = 0;
+                    for (const auto &[i, j] : overlapping)
+                        inContact[i * robots + j] = 1;
+                    contacts = std::move(overlapping);
                 }
             }
 

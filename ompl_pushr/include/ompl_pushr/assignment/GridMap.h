@@ -41,6 +41,10 @@ namespace ompl_pushr
             axis (9 x 13 for 4 x 6 m at 0.5 m), so that points on the upper bounds still have a cell. */
         static GridMap covering(const WorkspaceBounds &bounds, double cellSize);
 
+        /** \brief How many cells covering() would make, without making them (a double: it may be
+            astronomically large for bad input, or infinite). */
+        static double coveringCellCount(const WorkspaceBounds &bounds, double cellSize);
+
         int width() const { return width_; }
         int height() const { return height_; }
         std::size_t cellCount() const { return blocked_.size(); }

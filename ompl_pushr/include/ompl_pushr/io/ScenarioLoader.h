@@ -34,6 +34,14 @@ namespace ompl_pushr
         overlapping blocks, ...) throws InputError with the key path, e.g. `car2.waypoints[1][0]`. */
     Scenario parseScenario(const std::string &yamlText, const std::string &sourceName,
                            std::vector<std::string> *warnings = nullptr);
+
+    /** \brief Why the planners' grids over \e bounds with cells of \e cellSize metres would exceed the
+        limits of io/ResourceLimits.h for \e robots robots and \e blocks blocks (kMaxGridCells, and
+        kMaxGridWorkload for the tables kept per robot and task cell): one line, or "" if they fit. The
+        loader checks this at the scenario's own scale; a command that takes another cell size (pushr
+        assign --cell-size) checks it again. */
+    std::string gridLimitProblem(const WorkspaceBounds &bounds, double cellSize, std::size_t robots,
+                                 std::size_t blocks);
 }  // namespace ompl_pushr
 
 #endif

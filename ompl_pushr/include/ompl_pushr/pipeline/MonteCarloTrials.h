@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "ompl_pushr/plan/Plan.h"
@@ -35,6 +36,10 @@ namespace ompl_pushr
         TrialOptions trial;
         /** \brief Keep the trace (poses at every control period) of this trial; -1 keeps none. */
         long traceTrial{-1};
+        /** \brief Keep every trial (starts and metrics) in MonteCarloSummary::results. Off, the study only
+            aggregates as it goes (the traced trial is still kept, in MonteCarloSummary::traced), so its
+            memory does not grow with the number of trials. */
+        bool keepResults{true};
         TrialProgressCallback progress;
     };
 
@@ -64,15 +69,20 @@ namespace ompl_pushr
         double worstBlockError{0.0};
         /** \brief Wall-clock seconds of the study. */
         double runtime{0.0};
-        /** \brief Every trial, by index. */
+        /** \brief Every trial, by index (empty unless MonteCarloOptions::keepResults). */
         std::vector<MonteCarloTrial> results;
+        /** \brief The trial MonteCarloOptions::traceTrial names, with its trace. */
+        std::optional<MonteCarloTrial> traced;
     };
 
     /** \brief The seed of trial \e index of a study seeded with \e seed (SplitMix64 of the pair). */
     std::uint64_t trialSeed(std::uint64_t seed, std::size_t index);
 
     /** \brief Runs the study on a solved plan of \e scenario with the MPC engineer's TrialRunner, in
-        parallel. Throws std::invalid_argument if the plan does not fit the scenario. */
+        parallel (with fewer threads than asked, or none, if the system cannot start them). Trials run in
+        chunks whose results are aggregated in trial order, so the figures do not depend on \e jobs and
+        memory stays bounded without keepResults. Throws std::invalid_argument if the plan does not fit
+        the scenario. */
     MonteCarloSummary runTrials(const Plan &plan, const Scenario &scenario, const MonteCarloOptions &options);
 
     /** \brief The aggregate figures of a set of trials (what runTrials() returns, recomputed). */

@@ -20,6 +20,16 @@ namespace ompl_pushr
         std::string name;  ///< "task2" (format B) or "block3" (format A, numbered in car order)
     };
 
+    /** \brief A block counts as delivered when its centre is this close to its goal, metres (the paper's
+        success criterion, Sec. V-A). */
+    constexpr double kBlockGoalTolerance = 0.1;
+
+    /** \brief Whether a block already starts on its goal: it counts as delivered and needs no robot. */
+    inline bool isAtGoal(const Block &block, double tolerance = kBlockGoalTolerance)
+    {
+        return distanceXY(block.start, block.goal) <= tolerance;
+    }
+
     /** \brief A robot of the team and where it starts. */
     struct Robot
     {

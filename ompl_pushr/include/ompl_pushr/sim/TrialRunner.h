@@ -31,7 +31,7 @@ namespace ompl_pushr
         /** \brief Seconds allowed beyond the plans' end when timeLimit is 0. */
         double timeSlack{30.0};
         /** \brief A block has arrived when its centre is this close to its goal, metres (paper Sec. V-A). */
-        double goalTolerance{0.1};
+        double goalTolerance{kBlockGoalTolerance};
         /** \brief Record the poses at every control period in TrialMetrics::trace. */
         bool recordTrace{false};
     };

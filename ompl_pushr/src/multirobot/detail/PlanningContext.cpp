@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <queue>
 
 #include <ompl/base/spaces/DubinsStateSpace.h>
@@ -26,7 +27,13 @@ namespace ompl_pushr::detail
             return buffer;
         }
 
-        RobotPlanningModel makeRobotModel(const RobotModel &model, const SearchSettings &settings)
+        /** One OMPL steering space per turning radius and gear set, shared by the robots that have them:
+            OMPL lists every live state space globally and each destructor searches that list, so a space
+            per robot made 10,000 agents take half a minute to tear down. */
+        using SteeringSpaces = std::map<std::pair<double, bool>, std::shared_ptr<ompl::base::SE2StateSpace>>;
+
+        RobotPlanningModel makeRobotModel(const RobotModel &model, const SearchSettings &settings,
+                                          SteeringSpaces &steeringSpaces)
         {
             const CLCBSParameters &parameters = settings.parameters;
             RobotPlanningModel robot;
@@ -61,10 +68,13 @@ namespace ompl_pushr::detail
             robot.shotRadius = parameters.analyticExpansionFactor * footprint.length();
             robot.steeringHeuristicRange = parameters.steeringHeuristicRange * robot.turningRadius;
             robot.reedsShepp = model.allowReverse;
-            if (robot.reedsShepp)
-                robot.steering = std::make_shared<ompl::base::ReedsSheppStateSpace>(robot.turningRadius);
-            else
-                robot.steering = std::make_shared<ompl::base::DubinsStateSpace>(robot.turningRadius, false);
+            std::shared_ptr<ompl::base::SE2StateSpace> &steering =
+                steeringSpaces[{robot.turningRadius, robot.reedsShepp}];
+            if (!steering && robot.reedsShepp)
+                steering = std::make_shared<ompl::base::ReedsSheppStateSpace>(robot.turningRadius);
+            else if (!steering)
+                steering = std::make_shared<ompl::base::DubinsStateSpace>(robot.turningRadius, false);
+            robot.steering = steering;
             return robot;
         }
 
@@ -178,9 +188,10 @@ namespace ompl_pushr::detail
         settings_.keyCellsY =
             static_cast<std::uint64_t>(std::ceil((bounds.height() + 2.0 * grow) / settings_.xyResolution)) + 3;
 
+        SteeringSpaces steeringSpaces;
         for (const RobotModel &model : problem.robots)
         {
-            robots_.push_back(makeRobotModel(model, settings_));
+            robots_.push_back(makeRobotModel(model, settings_, steeringSpaces));
             queryReach_ = std::max(queryReach_, settings_.stepLength + bodyRadius(model.footprint, 0.0));
         }
         obstacles_ = std::make_unique<StaticObstacleIndex>(environment, queryReach_);
