@@ -21,12 +21,17 @@
 #include <thread>
 
 #include <boost/program_options.hpp>
+
+#include "StrictOptions.h"
+#include "ompl_pushr/io/ResourceLimits.h"
 #include <nlohmann/json.hpp>
 
 #include "ompl_pushr/io/AtomicFileWriter.h"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
+namespace cli = ompl_pushr::cli;
+namespace limits = ompl_pushr::limits;
 
 namespace
 {
@@ -463,14 +468,16 @@ int main(int argc, char **argv)
         "folder",
         po::value<std::string>(&settings.folder)->default_value(OMPL_PUSHR_SOURCE_DIR "/benchmarks/data/clcbs"),
         "instance folder, searched recursively")(
-        "time-limit", po::value<double>(&settings.timeLimit)->default_value(60.0), "seconds per instance")(
-        "jobs,j", po::value<unsigned>(&settings.jobs)->default_value(1), "instances run in parallel")(
-        "planner", po::value<std::string>(&settings.planner)->default_value("clcbs"), "clcbs or pp")(
-        "batch", po::value<unsigned>(&settings.batch)->default_value(10), "CL-CBS batch size (0 = all agents jointly)")(
+        "time-limit", cli::number(&settings.timeLimit, cli::Range<double>::seconds(limits::kUnlimitedTime)),
+        "seconds per instance")(
+        "jobs,j", cli::number(&settings.jobs, cli::Range<unsigned>::between(1, limits::kMaxJobs)),
+        "instances run in parallel")("planner", cli::choice(&settings.planner, {"clcbs", "pp"}), "clcbs or pp")(
+        "batch", cli::number(&settings.batch, cli::Range<unsigned>::between(0, limits::kMaxRobots)),
+        "CL-CBS batch size (0 = all agents jointly)")(
         "filter", po::value<std::string>(&settings.filter),
         "regular expression searched in the path relative to FOLDER, e.g. '_ex[0-2]\\.yaml$'")(
         "csv", po::value<std::string>(&settings.csv), "write one row per instance to this CSV file")(
-        "memory-limit", po::value<double>(&settings.memoryLimitMb)->default_value(4096.0),
+        "memory-limit", cli::number(&settings.memoryLimitMb, cli::Range<double>::atLeast(0.0)),
         "address-space limit per instance in MB (0 = none); protects the machine from a runaway search")(
         "pushr", po::value<std::string>(&settings.pushr)->default_value(OMPL_PUSHR_PUSHR_EXECUTABLE),
         "the pushr executable");
@@ -486,12 +493,7 @@ int main(int argc, char **argv)
             return 0;
         }
         po::notify(values);
-        if (settings.jobs == 0)
-            throw po::error("--jobs must be at least 1");
-        if (!(settings.timeLimit > 0.0))
-            throw po::error("--time-limit must be positive");
-        if (settings.planner != "clcbs" && settings.planner != "pp")
-            throw po::error("--planner must be clcbs or pp");
+        settings.jobs = cli::usableJobs(settings.jobs, "clcbs_suite");
     }
     catch (const po::error &e)
     {

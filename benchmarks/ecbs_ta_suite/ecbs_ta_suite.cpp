@@ -20,6 +20,9 @@
 #include <vector>
 
 #include <boost/program_options.hpp>
+
+#include "StrictOptions.h"
+#include "ompl_pushr/io/ResourceLimits.h"
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
@@ -72,7 +75,7 @@ namespace
             run.goals = instance.goals().size();
             ompl_pushr::ECBSTA solver(instance.toProblem(goalWaitsFree));
             solver.setSuboptimality(w);
-            const auto solution = solver.solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
+            const auto solution = solver.solve(ompl_pushr::timeLimitCondition(timeLimit));
             run.status = ompl_pushr::toString(solution.status);
             run.message = solution.message;
             run.runtime = solution.runtime;
@@ -171,10 +174,15 @@ int main(int argc, char **argv)
     po::options_description options("ecbs_ta_suite [FOLDER] [options]");
     options.add_options()("help,h", "this help")(
         "folder", po::value(&folder)->default_value(OMPL_PUSHR_SOURCE_DIR "/benchmarks/data/ecbs_ta"),
-        "folder of ECBS-TA instances (*.yaml)")("w", po::value(&w)->default_value(1.3), "suboptimality bound")(
-        "time-limit", po::value(&timeLimit)->default_value(30.0), "seconds per instance")(
-        "jobs,j", po::value(&jobs)->default_value(1), "instances solved in parallel")(
-        "filter", po::value(&filter), "only instances whose name contains this text")(
+        "folder of ECBS-TA instances (*.yaml)")(
+        "w", ompl_pushr::cli::number(&w, ompl_pushr::cli::Range<double>::atLeast(1.0)), "suboptimality bound")(
+        "time-limit",
+        ompl_pushr::cli::number(&timeLimit,
+                                ompl_pushr::cli::Range<double>::seconds(ompl_pushr::limits::kUnlimitedTime)),
+        "seconds per instance")(
+        "jobs,j",
+        ompl_pushr::cli::number(&jobs, ompl_pushr::cli::Range<unsigned>::between(1, ompl_pushr::limits::kMaxJobs)),
+        "instances solved in parallel")("filter", po::value(&filter), "only instances whose name contains this text")(
         "csv", po::value(&csvPath), "write one row per instance to this CSV file")(
         "goal-waits-free", po::bool_switch(&goalWaitsFree),
         "the original library's objective: waiting at the goal costs nothing");
@@ -190,8 +198,7 @@ int main(int argc, char **argv)
             return 0;
         }
         po::notify(values);
-        if (!(w >= 1.0) || !(timeLimit > 0.0) || jobs == 0)
-            throw po::error("need --w >= 1, --time-limit > 0 and --jobs >= 1");
+        jobs = ompl_pushr::cli::usableJobs(jobs, "ecbs_ta_suite");
     }
     catch (const po::error &e)
     {

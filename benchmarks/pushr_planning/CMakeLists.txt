@@ -1,12 +1,12 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 add_executable(pushr_planning main.cpp)
-target_link_libraries(pushr_planning PRIVATE ompl_pushr::pipeline ompl_pushr::io Boost::program_options)
+target_link_libraries(pushr_planning PRIVATE ompl_pushr::pipeline ompl_pushr::io ompl_pushr_strict_options)
 target_compile_options(pushr_planning PRIVATE -Wall -Wextra)
 target_compile_definitions(pushr_planning PRIVATE
     OMPL_PUSHR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
 
 add_executable(pushr_trials_table trials_table.cpp)
-target_link_libraries(pushr_trials_table PRIVATE ompl_pushr::pipeline ompl_pushr::io Boost::program_options)
+target_link_libraries(pushr_trials_table PRIVATE ompl_pushr::pipeline ompl_pushr::io ompl_pushr_strict_options)
 target_compile_options(pushr_trials_table PRIVATE -Wall -Wextra)
 target_compile_definitions(pushr_trials_table PRIVATE
     OMPL_PUSHR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios"

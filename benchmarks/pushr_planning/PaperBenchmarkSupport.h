@@ -11,6 +11,9 @@
 
 #include <boost/program_options.hpp>
 
+#include "StrictOptions.h"
+#include "ompl_pushr/io/ResourceLimits.h"
+
 namespace ompl_pushr::benchmark
 {
     /** The paper's eight scenarios as file stem and the paper's name, in the order of its tables (the

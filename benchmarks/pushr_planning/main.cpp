@@ -40,13 +40,12 @@ namespace
         description.add_options()("help,h", "show this help")(
             "scenarios", po::value(&options.scenarioDir)->default_value(options.scenarioDir),
             "folder with the paper's scenario files")(
-            "repetitions", po::value(&options.repetitions)->default_value(options.repetitions), "plans per scenario")(
-            "ex3-repetitions", po::value(&options.ex3Repetitions)->default_value(options.ex3Repetitions),
-            "plans of ex3 (S4.a), the scenario the paper times")("verbose", po::bool_switch(&options.verbose),
-                                                                 "log the planners' progress");
+            "repetitions", cli::number(&options.repetitions, cli::Range<unsigned>::between(1, 1000)),
+            "plans per scenario")("ex3-repetitions",
+                                  cli::number(&options.ex3Repetitions, cli::Range<unsigned>::between(1, 1000)),
+                                  "plans of ex3 (S4.a), the scenario the paper times")(
+            "verbose", po::bool_switch(&options.verbose), "log the planners' progress");
         benchmark::parseCommandLine(argc, argv, description, "pushr_planning");
-        options.repetitions = std::max(1u, options.repetitions);
-        options.ex3Repetitions = std::max(1u, options.ex3Repetitions);
         return options;
     }
 

@@ -45,17 +45,15 @@ namespace
             "scenarios", po::value(&options.scenarioDir)->default_value(options.scenarioDir),
             "folder with the paper's scenario files")(
             "paper", po::value(&options.paperTables)->default_value(options.paperTables), "the paper's tables as CSV")(
-            "trials", po::value(&trials.trials)->default_value(trials.trials), "simulated trials per scenario")(
-            "seed", po::value(&trials.seed)->default_value(trials.seed), "base seed of the perturbations")(
-            "jobs", po::value(&trials.jobs)->default_value(trials.jobs), "trials run in parallel")(
-            "perturb", po::value(&trials.perturbRadius)->default_value(trials.perturbRadius),
-            "start perturbation radius, metres");
+            "trials", cli::number(&trials.trials, cli::Range<std::size_t>::between(1, limits::kMaxTrials)),
+            "simulated trials per scenario")("seed", cli::number(&trials.seed, cli::Range<std::uint64_t>::atLeast(0)),
+                                             "base seed of the perturbations")(
+            "jobs", cli::number(&trials.jobs, cli::Range<unsigned>::between(1, limits::kMaxJobs)),
+            "trials run in parallel")("perturb",
+                                      cli::number(&trials.perturbRadius, cli::Range<double>::between(0.0, 1.0)),
+                                      "start perturbation radius, metres");
         benchmark::parseCommandLine(argc, argv, description, "pushr_trials_table");
-        if (options.trials.trials == 0 || options.trials.jobs == 0)
-        {
-            std::fprintf(stderr, "pushr_trials_table: --trials and --jobs must be at least 1\n");
-            std::exit(2);
-        }
+        trials.jobs = cli::usableJobs(trials.jobs, "pushr_trials_table");
         return options;
     }
 

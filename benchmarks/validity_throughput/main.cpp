@@ -15,6 +15,8 @@
 #include <cstdlib>
 #include <ctime>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <thread>
@@ -24,6 +26,8 @@
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/util/Console.h>
 
+#include "StrictOptions.h"
+#include "ompl_pushr/io/ResourceLimits.h"
 #include "ompl_pushr/state_spaces/PushReedsSheppStateSpace.h"
 #include "ompl_pushr/validity/CarSpaceSetup.h"
 #include "ompl_pushr/validity/CollisionBackend.h"
@@ -49,11 +53,14 @@ namespace
         for (int i = 1; i < argc; ++i)
         {
             const std::string flag = argv[i];
-            char *end = nullptr;
-            const unsigned long value = i + 1 < argc ? std::strtoul(argv[i + 1], &end, 10) : 0;
-            if (i + 1 >= argc || end == argv[i + 1] || *end != '\0' || (value == 0 && flag != "--seed"))
+            // Whole numbers only: strtoul would read "-1" as the largest unsigned long.
+            const std::optional<unsigned> parsed =
+                i + 1 < argc ? cli::parseNumber<unsigned>(argv[i + 1]) : std::optional<unsigned>();
+            const unsigned long value = parsed.value_or(0);
+            if (!parsed || (value == 0 && flag != "--seed") || (flag == "--jobs" && value > limits::kMaxJobs))
             {
-                std::fprintf(stderr, "%s needs a positive integer\n", flag.c_str());
+                std::fprintf(stderr, "%s needs a whole number from %d to %u\n", flag.c_str(), flag == "--seed" ? 0 : 1,
+                             flag == "--jobs" ? limits::kMaxJobs : std::numeric_limits<unsigned>::max());
                 std::exit(2);
             }
             ++i;
@@ -66,7 +73,7 @@ namespace
             else if (flag == "--repetitions")
                 options.repetitions = static_cast<unsigned int>(value);
             else if (flag == "--jobs")
-                options.jobs = static_cast<unsigned int>(value);
+                options.jobs = cli::usableJobs(static_cast<unsigned int>(value), "validity_throughput");
             else
             {
                 std::fprintf(stderr, "unknown option %s (use --seed, --queries, --motions, --repetitions, --jobs)\n",

@@ -91,8 +91,7 @@ TEST_F(PipelineCommands, BadScenarioExitsOneAndLeavesNoFile)
 
 TEST_F(PipelineCommands, UnwritableOutputIsAUsageErrorBeforePlanning)
 {
-    const CommandRun result =
-        run({"plan", scenarioFile("ex1"), "-o", (directory_ / "no/such/dir/plan.json").string()});
+    const CommandRun result = run({"plan", scenarioFile("ex1"), "-o", (directory_ / "no/such/dir/plan.json").string()});
     EXPECT_EQ(result.exitCode, 2) << result.err;
     EXPECT_NE(result.err.find("does not exist"), std::string::npos) << result.err;
     EXPECT_EQ(result.out, "");  // refused before any planning
@@ -130,8 +129,7 @@ TEST_F(PipelineCommands, PlanningFailureExitsThreeAndLeavesNoFile)
 TEST_F(PipelineCommands, TimeoutExitsThreeWithJsonStatus)
 {
     const fs::path plan = directory_ / "plan.json";
-    const CommandRun result =
-        run({"plan", scenarioFile("ex3"), "-o", plan.string(), "--time-limit", "1e-9", "--json"});
+    const CommandRun result = run({"plan", scenarioFile("ex3"), "-o", plan.string(), "--time-limit", "1e-9", "--json"});
     EXPECT_EQ(result.exitCode, 3) << result.err;
     const nlohmann::json json = nlohmann::json::parse(result.out);
     EXPECT_EQ(json["status"], "timeout");

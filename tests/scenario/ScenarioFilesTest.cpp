@@ -299,7 +299,8 @@ TEST(ScenarioLoader, RejectsCarsStartingOnTopOfEachOther)
         EXPECT_NE(error.problem().find("overlaps car1's"), std::string::npos) << error.what();
     }
     // 0.4 m apart they clear each other.
-    EXPECT_NO_THROW(parseScenario(replaced(kFormatA, "start: [4, 0, 1.5708]", "start: [0.4, 0, 1.5708]"), "apart.yaml"));
+    EXPECT_NO_THROW(
+        parseScenario(replaced(kFormatA, "start: [4, 0, 1.5708]", "start: [0.4, 0, 1.5708]"), "apart.yaml"));
 }
 
 TEST(ScenarioLoader, ReadsBlockSizeAndObstacles)

@@ -44,8 +44,8 @@ namespace ompl_pushr::cli
             {
                 const std::size_t taken = std::min(robots, left);
                 for (std::size_t k = 0; k < taken; ++k)  // C(n, taken) * P(left, taken)
-                    count *= static_cast<double>(robots - k) / static_cast<double>(k + 1) *
-                             static_cast<double>(left - k);
+                    count *=
+                        static_cast<double>(robots - k) / static_cast<double>(k + 1) * static_cast<double>(left - k);
                 left -= taken;
             }
             return count;
@@ -317,8 +317,7 @@ namespace ompl_pushr::cli
                               settings.rank = line.has("rank");
                               settings.outputPath = line.text("output").value_or("");
                               const std::string path = *line.text("input");
-                              const std::string text =
-                                  readInputFile(path, "a PuSHR scenario or an ECBS-TA instance");
+                              const std::string text = readInputFile(path, "a PuSHR scenario or an ECBS-TA instance");
                               if (looksLikeEcbsTaInstance(text))
                               {
                                   if (settings.rank)

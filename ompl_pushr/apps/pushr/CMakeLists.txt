@@ -19,3 +19,8 @@ target_compile_definitions(pushr PRIVATE
 target_compile_options(pushr PRIVATE -Wall -Wextra)
 install(TARGETS pushr RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_pushr)
+
+# StrictOptions.h: strictly parsed, range-checked option values for pushr and the benchmark programs.
+add_library(ompl_pushr_strict_options INTERFACE)
+target_include_directories(ompl_pushr_strict_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ompl_pushr_strict_options INTERFACE Boost::program_options ompl_pushr::io)

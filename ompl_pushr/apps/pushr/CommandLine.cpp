@@ -29,7 +29,7 @@ namespace ompl_pushr::cli
     }  // namespace
 
     CommandLine::CommandLine(std::string command, const std::string &usage)
-      : command_(std::move(command)), visible_(usage)
+        : command_(std::move(command)), visible_(usage)
     {
         visible_.add_options()("help,h", "show this help");
     }

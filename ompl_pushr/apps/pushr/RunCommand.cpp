@@ -13,11 +13,12 @@ namespace ompl_pushr::cli
 {
     int runRun(const std::vector<std::string> &arguments)
     {
-        CommandLine line("run",
-                         "usage: pushr [run [SCENARIO.yaml]] [--json]\n\n"
-                         "PuSHR end to end: ECBS-TA assigns the blocks, CL-CBS plans the approach and the push, the "
-                         "plan\nvalidator re-checks it, and one MPC per robot executes it in the pushing simulator (no "
-                         "start\nperturbation). Without a scenario: the bundled paper scenario S4.a (4 robots, 4 blocks)");
+        CommandLine line(
+            "run",
+            "usage: pushr [run [SCENARIO.yaml]] [--json]\n\n"
+            "PuSHR end to end: ECBS-TA assigns the blocks, CL-CBS plans the approach and the push, the "
+            "plan\nvalidator re-checks it, and one MPC per robot executes it in the pushing simulator (no "
+            "start\nperturbation). Without a scenario: the bundled paper scenario S4.a (4 robots, 4 blocks)");
         line.flag("json", "print one JSON object instead of the account");
         return runPipelineCommand(
             line, arguments, ScenarioArgument::Optional,
@@ -64,9 +65,10 @@ namespace ompl_pushr::cli
                 std::cout << "PuSHR: " << scenario.robotCount() << " robots push " << scenario.blockCount()
                           << " blocks to their goals  (" << scenario.name
                           << (paper.empty() ? "" : ", paper scenario " + paper) << ")\n\n"
-                          << "  assignment    " << (plan.assignmentSource == "given"  ? "given by the file"
-                                                 : plan.assignmentSource == "none" ? "none needed"
-                                                                                   : "ECBS-TA")
+                          << "  assignment    "
+                          << (plan.assignmentSource == "given"  ? "given by the file"
+                              : plan.assignmentSource == "none" ? "none needed"
+                                                                : "ECBS-TA")
                           << ", " << plan.rounds.size() << " round" << (plan.rounds.size() == 1 ? "" : "s") << "\n"
                           << describeAssignment(scenario, plan, "                ") << "  planning      "
                           << std::setprecision(3) << plan.planningTime << " s  (" << plan.segments.size()

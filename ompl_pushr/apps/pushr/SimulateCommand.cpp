@@ -20,7 +20,7 @@ namespace ompl_pushr::cli
                             const Scenario &scenario)
         {
             if (!std::isfinite(mean))
-                return summary.successes == 0        ? "n/a (no successful trial)"
+                return summary.successes == 0       ? "n/a (no successful trial)"
                        : scenario.robotCount() == 1 ? "n/a (a single robot)"
                                                     : "n/a";
             std::ostringstream out;
@@ -105,10 +105,10 @@ namespace ompl_pushr::cli
                           << "  success rate   " << summary.successRate << " (" << summary.successes << "/"
                           << summary.trials << "; " << summary.collisions << " collisions, " << summary.timeouts
                           << " timeouts)\n"
-                          << "  makespan       " << meanStd(summary.makespanMean, summary.makespanStd, "s", summary, scenario) << "\n"
+                          << "  makespan       "
+                          << meanStd(summary.makespanMean, summary.makespanStd, "s", summary, scenario) << "\n"
                           << "  min distance   "
-                          << meanStd(summary.minDistanceMean, summary.minDistanceStd, "m", summary, scenario)
-                          << "\n"
+                          << meanStd(summary.minDistanceMean, summary.minDistanceStd, "m", summary, scenario) << "\n"
                           << "  worst block    " << std::setprecision(3) << summary.worstBlockError
                           << " m from its goal\n";
                 if (svgPath)

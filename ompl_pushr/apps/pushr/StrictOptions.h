@@ -105,10 +105,9 @@ namespace ompl_pushr::cli
                                                                        const std::string &requirement)
     {
         // Boost fills in %canonical_option% when the error passes through its parser.
-        return boost::program_options::error_with_option_name("%canonical_option% " +
-                                                                  (token.empty() ? std::string("''") : token) +
-                                                                  ": must be " + requirement,
-                                                              "", token);
+        return boost::program_options::error_with_option_name(
+            "%canonical_option% " + (token.empty() ? std::string("''") : token) + ": must be " + requirement, "",
+            token);
     }
 
     /** \brief A Boost.Program_options value of type T parsed by parseNumber() and checked against a Range. */
@@ -147,7 +146,7 @@ namespace ompl_pushr::cli
     {
     public:
         StrictChoice(std::string *store, std::vector<std::string> allowed)
-          : boost::program_options::typed_value<std::string>(store), allowed_(std::move(allowed))
+            : boost::program_options::typed_value<std::string>(store), allowed_(std::move(allowed))
         {
         }
 

@@ -19,38 +19,36 @@ namespace ompl_pushr::cli
         line.flag("json", "print one JSON object instead of the summary");
         line.input("scenario", "scenario file");
 
-        return runCommand(line, arguments,
-                          [&]
-                          {
-                              const std::string path = *line.text("scenario");
-                              const bool json = line.has("json");
-                              std::vector<std::string> warnings;
-                              try
-                              {
-                                  const Scenario scenario = loadScenario(path, &warnings);
-                                  if (json)
-                                      std::cout << nlohmann::json{{"command", "validate"},
-                                                                  {"valid", true},
-                                                                  {"scenario", toJson(scenario)},
-                                                                  {"warnings", warnings}}
-                                                       .dump(2)
-                                                << "\n";
-                                  else
-                                      std::cout << formatScenarioSummary(scenario, warnings)
-                                                << "valid: " << scenario.robotCount() << " robots, "
-                                                << scenario.blockCount() << " blocks\n";
-                                  return static_cast<int>(kExitOk);
-                              }
-                              catch (const InputError &error)
-                              {
-                                  if (json)
-                                      std::cout << nlohmann::json{{"command", "validate"},
-                                                                  {"valid", false},
-                                                                  {"error", toJson(error)}}
-                                                       .dump(2)
-                                                << "\n";
-                                  throw;  // runCommand prints the one-line message and picks the exit code
-                              }
-                          });
+        return runCommand(
+            line, arguments,
+            [&]
+            {
+                const std::string path = *line.text("scenario");
+                const bool json = line.has("json");
+                std::vector<std::string> warnings;
+                try
+                {
+                    const Scenario scenario = loadScenario(path, &warnings);
+                    if (json)
+                        std::cout << nlohmann::json{{"command", "validate"},
+                                                    {"valid", true},
+                                                    {"scenario", toJson(scenario)},
+                                                    {"warnings", warnings}}
+                                         .dump(2)
+                                  << "\n";
+                    else
+                        std::cout << formatScenarioSummary(scenario, warnings) << "valid: " << scenario.robotCount()
+                                  << " robots, " << scenario.blockCount() << " blocks\n";
+                    return static_cast<int>(kExitOk);
+                }
+                catch (const InputError &error)
+                {
+                    if (json)
+                        std::cout << nlohmann::json{{"command", "validate"}, {"valid", false}, {"error", toJson(error)}}
+                                         .dump(2)
+                                  << "\n";
+                    throw;  // runCommand prints the one-line message and picks the exit code
+                }
+            });
     }
 }  // namespace ompl_pushr::cli

@@ -31,8 +31,9 @@ namespace ompl_pushr::cli
         {
             out << "usage: pushr <command> [options]   (pushr <command> --help for its options)\n\ncommands:\n";
             for (const auto &command : commands())
-                out << "  " << command.name << std::string(12 - std::min<std::size_t>(11, std::strlen(command.name)), ' ')
-                    << command.summary << "\n";
+                out << "  " << command.name
+                    << std::string(12 - std::min<std::size_t>(11, std::strlen(command.name)), ' ') << command.summary
+                    << "\n";
         }
     }  // namespace
 }  // namespace ompl_pushr::cli

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
@@ -44,7 +45,9 @@ namespace ompl_pushr
         /** The mode the output should end up with: the replaced file's, or what creating it would give. */
         mode_t outputMode(const std::string &target)
         {
-            struct stat status{};
+            struct stat status
+            {
+            };
             if (::stat(target.c_str(), &status) == 0)
                 return status.st_mode & 07777;
             return 0666 & ~currentUmask();
@@ -57,16 +60,14 @@ namespace ompl_pushr
     }  // namespace
 
     AtomicFileWriter::AtomicFileWriter(std::string path)
-      : path_(std::move(path)), target_(resolveOutputFile(path_, "output"))
+        : path_(std::move(path)), target_(resolveOutputFile(path_, "output"))
     {
         if (target_.mode == OutputMode::InPlace)
         {
-            // Appending leaves a device or a stream as it is (no truncation, no rename).
-            out_.open(target_.path, std::ios::out | std::ios::app);
-            if (!out_)
-                throw writeError(path_, "cannot open for writing");
+            out_ = &inPlace_;  // written whole by commit(), never truncated or renamed over
             return;
         }
+        out_ = &file_;
         const fs::path target(target_.path);
         const std::string name = target.filename().string().substr(0, kMaxNameInTemporary);
         std::string pattern = (target.parent_path() / ("." + name + ".tmp.XXXXXX")).string();
@@ -80,8 +81,8 @@ namespace ompl_pushr
         const bool moded = ::fchmod(fd, outputMode(target_.path)) == 0;
         ::close(fd);
         if (moded)
-            out_.open(temporaryPath_, std::ios::out | std::ios::trunc);
-        if (!moded || !out_)
+            file_.open(temporaryPath_, std::ios::out | std::ios::trunc);
+        if (!moded || !file_)
         {
             const std::runtime_error error = writeError(path_, "cannot write a temporary file beside it");
             discardTemporary();
@@ -93,7 +94,7 @@ namespace ompl_pushr
     {
         if (!committed_)
         {
-            out_.close();
+            file_.close();
             discardTemporary();
         }
     }
@@ -108,18 +109,46 @@ namespace ompl_pushr
         temporaryPath_.clear();
     }
 
+    void AtomicFileWriter::writeInPlace()
+    {
+        // What the process printed to the stream so far goes first.
+        std::cout.flush();
+        std::cerr.flush();
+        std::fflush(nullptr);
+        const int fd = target_.descriptor >= 0 ? target_.descriptor
+                                               : ::open(target_.path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+        if (fd < 0)
+            throw writeError(path_, "cannot open for writing");
+        const std::string content = inPlace_.str();
+        std::size_t done = 0;
+        while (done < content.size())
+        {
+            const ssize_t wrote = ::write(fd, content.data() + done, content.size() - done);
+            if (wrote < 0 && errno == EINTR)
+                continue;
+            if (wrote <= 0)
+                break;
+            done += static_cast<std::size_t>(wrote);
+        }
+        const int writeErrno = errno;
+        if (target_.descriptor < 0)
+            ::close(fd);
+        errno = writeErrno;
+        if (done < content.size())
+            throw writeError(path_, "cannot write");
+    }
+
     void AtomicFileWriter::commit()
     {
-        out_.flush();
-        const bool written = static_cast<bool>(out_);
-        out_.close();
         if (target_.mode == OutputMode::InPlace)
         {
-            if (!written)
-                throw writeError(path_, "cannot write");
+            writeInPlace();
             committed_ = true;
             return;
         }
+        file_.flush();
+        const bool written = static_cast<bool>(file_);
+        file_.close();
         if (!written || std::rename(temporaryPath_.c_str(), target_.path.c_str()) != 0)
         {
             const std::runtime_error error = writeError(path_, "cannot write");
@@ -155,7 +184,9 @@ namespace ompl_pushr
                 return previous.sa_handler(signal);
             // The default action: restore it and raise again; the signal is blocked while this handler
             // runs, so it is delivered (and ends the process) as soon as the handler returns.
-            struct sigaction defaults{};
+            struct sigaction defaults
+            {
+            };
             defaults.sa_handler = SIG_DFL;
             sigemptyset(&defaults.sa_mask);
             ::sigaction(signal, &defaults, nullptr);
@@ -171,13 +202,17 @@ namespace ompl_pushr
                        {
                            for (const int signal : kCleanedSignals)
                            {
-                               struct sigaction current{};
+                               struct sigaction current
+                               {
+                               };
                                if (::sigaction(signal, nullptr, &current) != 0)
                                    continue;
                                if ((current.sa_flags & SA_SIGINFO) == 0 && current.sa_handler == SIG_IGN)
                                    continue;  // nohup and friends: stay ignored
                                previousActions[signal] = current;
-                               struct sigaction handler{};
+                               struct sigaction handler
+                               {
+                               };
                                handler.sa_sigaction = removeTemporariesAndPassOn;
                                handler.sa_flags = SA_SIGINFO | SA_RESTART;
                                sigemptyset(&handler.sa_mask);

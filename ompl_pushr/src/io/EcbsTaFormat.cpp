@@ -219,7 +219,8 @@ namespace ompl_pushr
         if (instance.width < 1 || instance.height < 1 || instance.width > kMaxDimension ||
             instance.height > kMaxDimension)
             reader.error("map.dimensions", "must be between 1 and " + std::to_string(kMaxDimension), dimensions);
-        if (static_cast<std::size_t>(instance.width) * static_cast<std::size_t>(instance.height) > limits::kMaxGridCells)
+        if (static_cast<std::size_t>(instance.width) * static_cast<std::size_t>(instance.height) >
+            limits::kMaxGridCells)
             reader.error("map.dimensions",
                          "make " + std::to_string(static_cast<std::size_t>(instance.width) * instance.height) +
                              " cells, more than the limit of " + std::to_string(limits::kMaxGridCells),

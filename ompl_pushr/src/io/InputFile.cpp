@@ -34,8 +34,7 @@ namespace ompl_pushr
 
         std::string tooLarge(const std::string &what)
         {
-            return "too large for " + what + ": the limit is " + std::to_string(limits::kMaxInputFileBytes) +
-                   " bytes";
+            return "too large for " + what + ": the limit is " + std::to_string(limits::kMaxInputFileBytes) + " bytes";
         }
 
         /** Closes the descriptor on every way out. */
@@ -54,10 +53,13 @@ namespace ompl_pushr
     {
         if (path.empty())
             throw InputError("<empty path>", "", "no file given; expected " + what);
-        struct stat status{};
+        struct stat status
+        {
+        };
         if (::stat(path.c_str(), &status) != 0)
-            throw InputError(path, "", errno == ENOENT ? std::string("no such file")
-                                                       : std::string("cannot be read: ") + std::strerror(errno));
+            throw InputError(
+                path, "",
+                errno == ENOENT ? std::string("no such file") : std::string("cannot be read: ") + std::strerror(errno));
         const auto refuse = [&](mode_t mode)
         {
             const std::string kind = nonRegularKind(mode);

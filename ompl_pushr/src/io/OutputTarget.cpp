@@ -14,8 +14,8 @@ namespace ompl_pushr
     namespace fs = std::filesystem;
 
     OutputTargetError::OutputTargetError(const std::string &option, const std::string &path, const std::string &problem)
-      : std::runtime_error((option.rfind("--", 0) == 0 || option.empty() ? option : "--" + option) +
-                           (path.empty() ? " ''" : " " + path) + ": " + problem)
+        : std::runtime_error((option.rfind("--", 0) == 0 || option.empty() ? option : "--" + option) +
+                             (path.empty() ? " ''" : " " + path) + ": " + problem)
     {
     }
 
@@ -24,10 +24,17 @@ namespace ompl_pushr
         /** Symbolic links may chain; the kernel gives up after 40 as well. */
         constexpr int kMaxLinkHops = 40;
 
-        bool isStandardStream(const std::string &path)
+        /** The descriptor a standard stream path names (/dev/stdout, /dev/fd/3, ...), or -1. */
+        int standardStream(const std::string &path)
         {
-            static const std::regex streams(R"(/dev/(stdout|stderr)|/dev/fd/[0-9]+|/proc/self/fd/[0-9]+)");
-            return std::regex_match(fs::path(path).lexically_normal().string(), streams);
+            static const std::regex streams(R"(/dev/(stdout|stderr)|/dev/fd/([0-9]{1,4})|/proc/self/fd/([0-9]{1,4}))");
+            std::smatch match;
+            const std::string normal = fs::path(path).lexically_normal().string();
+            if (!std::regex_match(normal, match, streams))
+                return -1;
+            if (match[1].matched)
+                return match[1] == "stdout" ? 1 : 2;
+            return std::stoi(match[2].matched ? match[2].str() : match[3].str());
         }
 
         /** The file a path ends up at once its last component is no longer a symbolic link (it may not
@@ -37,13 +44,16 @@ namespace ompl_pushr
             fs::path current = path;
             for (int hop = 0; hop < kMaxLinkHops; ++hop)
             {
-                struct stat status{};
+                struct stat status
+                {
+                };
                 if (::lstat(current.c_str(), &status) != 0 || !S_ISLNK(status.st_mode))
                     return current;
                 std::error_code error;
                 const fs::path target = fs::read_symlink(current, error);
                 if (error)
-                    throw OutputTargetError(option, path.string(), "the symbolic link cannot be read: " + error.message());
+                    throw OutputTargetError(option, path.string(),
+                                            "the symbolic link cannot be read: " + error.message());
                 current = target.is_absolute() ? target : current.parent_path() / target;
             }
             throw OutputTargetError(option, path.string(), "too many levels of symbolic links");
@@ -70,7 +80,9 @@ namespace ompl_pushr
         /** Throws unless \e folder exists and the command may create files in it. */
         void requireWritableFolder(const std::string &folder, const std::string &option, const std::string &path)
         {
-            struct stat status{};
+            struct stat status
+            {
+            };
             if (::stat(folder.c_str(), &status) != 0 || !S_ISDIR(status.st_mode))
                 throw OutputTargetError(option, path, "the folder " + folder + " does not exist");
             if (::access(folder.c_str(), W_OK | X_OK) != 0)
@@ -95,7 +107,9 @@ namespace ompl_pushr
         Identity identityOf(const std::string &path)
         {
             Identity identity;
-            struct stat status{};
+            struct stat status
+            {
+            };
             if (::stat(path.c_str(), &status) == 0)
             {
                 identity.exists = true;
@@ -116,7 +130,9 @@ namespace ompl_pushr
             fs::path folder = followLinks(target.path, target.option);
             if (!folder.has_filename())  // "out/"
                 folder = folder.parent_path();
-            struct stat status{};
+            struct stat status
+            {
+            };
             if (::stat(folder.c_str(), &status) == 0)
             {
                 if (!S_ISDIR(status.st_mode))
@@ -133,10 +149,12 @@ namespace ompl_pushr
     {
         if (path.empty())
             throw OutputTargetError(option, path, "the path is empty; give a file name");
-        if (isStandardStream(path))
-            return {path, OutputMode::InPlace};
+        if (const int descriptor = standardStream(path); descriptor >= 0)
+            return {path, OutputMode::InPlace, descriptor};
         const fs::path target = followLinks(path, option);
-        struct stat status{};
+        struct stat status
+        {
+        };
         if (::stat(target.c_str(), &status) != 0)
         {
             if (errno == ENOTDIR)
@@ -144,13 +162,13 @@ namespace ompl_pushr
             if (errno != ENOENT)
                 throw OutputTargetError(option, path, std::string("cannot be checked: ") + std::strerror(errno));
             requireWritableFolder(folderOf(target), option, path);
-            return {target.string(), OutputMode::Replace};
+            return {target.string(), OutputMode::Replace, -1};
         }
         if (S_ISDIR(status.st_mode))
-            throw OutputTargetError(option, path, "is a folder; give a file name (such as " +
-                                                      (fs::path(path) / "out.json").string() + ")");
+            throw OutputTargetError(
+                option, path, "is a folder; give a file name (such as " + (fs::path(path) / "out.json").string() + ")");
         if (S_ISCHR(status.st_mode))
-            return {target.string(), OutputMode::InPlace};
+            return {target.string(), OutputMode::InPlace, -1};
         if (!S_ISREG(status.st_mode))
             throw OutputTargetError(option, path,
                                     "is " + specialKind(status.st_mode) +
@@ -160,7 +178,7 @@ namespace ompl_pushr
         if ((status.st_mode & 0222) == 0 || ::access(target.c_str(), W_OK) != 0)
             throw OutputTargetError(option, path, "is read-only; it is not replaced");
         requireWritableFolder(folderOf(target), option, path);
-        return {target.string(), OutputMode::Replace};
+        return {target.string(), OutputMode::Replace, -1};
     }
 
     void checkOutputTargets(const std::vector<OutputTarget> &outputs, const std::vector<std::string> &inputs)
@@ -183,9 +201,9 @@ namespace ompl_pushr
                                             "is the input file " + input + "; an output never replaces an input");
             for (const auto &[other, otherIdentity] : written)
                 if (otherIdentity == identity)
-                    throw OutputTargetError(output.option, output.path,
-                                            "is the same file as " + other->option + " " + other->path +
-                                                "; give each output its own file");
+                    throw OutputTargetError(
+                        output.option, output.path,
+                        "is the same file as " + other->option + " " + other->path + "; give each output its own file");
             written.emplace_back(&output, identity);
         }
     }

@@ -381,7 +381,8 @@ namespace ompl_pushr
                 {
                     const double value = number(root[key], key);
                     if (std::abs(value) > limits::kMaxCoordinate)
-                        fail(key, "lies beyond the coordinate limit of +-" + formatNumber(limits::kMaxCoordinate) + " m",
+                        fail(key,
+                             "lies beyond the coordinate limit of +-" + formatNumber(limits::kMaxCoordinate) + " m",
                              describeNode(root[key]));
                 }
                 if (scale < limits::kMinScale || scale > limits::kMaxScale)
@@ -474,8 +475,7 @@ namespace ompl_pushr
                                  std::to_string(*waypointCount_),
                              describeNode(waypoints));
                     if (scenario.blocks.size() + poseCount / 2 > limits::kMaxBlocks)
-                        fail(path,
-                             "brings the blocks to more than the limit of " + std::to_string(limits::kMaxBlocks),
+                        fail(path, "brings the blocks to more than the limit of " + std::to_string(limits::kMaxBlocks),
                              std::to_string(scenario.blocks.size() + poseCount / 2) + " blocks");
                     std::vector<int> pushed;
                     for (std::size_t i = 0; i < poseCount; i += 2)
@@ -728,13 +728,13 @@ namespace ompl_pushr
         return scenario;
     }
 
-    std::string gridLimitProblem(const WorkspaceBounds &bounds, double cellSize, std::size_t robots,
-                                 std::size_t blocks)
+    std::string gridLimitProblem(const WorkspaceBounds &bounds, double cellSize, std::size_t robots, std::size_t blocks)
     {
         const double cells = GridMap::coveringCellCount(bounds, cellSize);
-        const std::string grid = "makes a grid of " + detail::formatNumber(cells) + " cells of " + detail::formatNumber(cellSize) +
-                                 " m over the " + detail::formatNumber(bounds.width()) + " x " +
-                                 detail::formatNumber(bounds.height()) + " m workspace";
+        const std::string grid = "makes a grid of " + detail::formatNumber(cells) + " cells of " +
+                                 detail::formatNumber(cellSize) + " m over the " +
+                                 detail::formatNumber(bounds.width()) + " x " + detail::formatNumber(bounds.height()) +
+                                 " m workspace";
         if (!(cells <= static_cast<double>(limits::kMaxGridCells)))
             return grid + ", more than the limit of " + std::to_string(limits::kMaxGridCells);
         // ECBS-TA keeps a distance table of the whole grid per task cell, CL-CBS a heuristic grid per robot.

@@ -79,9 +79,9 @@ namespace ompl_pushr
             MonteCarloSummary summary() const
             {
                 MonteCarloSummary summary = summary_;
-                summary.successRate = summary.trials == 0 ? 0.0
-                                                          : static_cast<double>(summary.successes) /
-                                                                static_cast<double>(summary.trials);
+                summary.successRate =
+                    summary.trials == 0 ? 0.0
+                                        : static_cast<double>(summary.successes) / static_cast<double>(summary.trials);
                 std::tie(summary.makespanMean, summary.makespanStd) = makespans_.meanAndStd();
                 std::tie(summary.minDistanceMean, summary.minDistanceStd) = minDistances_.meanAndStd();
                 return summary;
@@ -105,8 +105,12 @@ namespace ompl_pushr
                 }
                 catch (const std::system_error &e)
                 {
-                    OMPL_WARN("runTrials: started %zu of %u worker threads (%s); going on with those",
-                              workers.size(), jobs, e.what());
+                    if (workers.empty())
+                        OMPL_WARN("runTrials: cannot start worker threads (%s); running the trials in this one",
+                                  e.what());
+                    else
+                        OMPL_WARN("runTrials: started %zu of %u worker threads (%s); going on with those",
+                                  workers.size(), jobs, e.what());
                     break;
                 }
             }
@@ -188,8 +192,7 @@ namespace ompl_pushr
                         MonteCarloTrial &trial = chunk[c];
                         trial.index = k;
                         trial.seed = trialSeed(options.seed, k);
-                        trial.starts =
-                            perturbStarts(planStarts, options.perturbRadius, options.perturbYaw, trial.seed);
+                        trial.starts = perturbStarts(planStarts, options.perturbRadius, options.perturbYaw, trial.seed);
                         const TrialRunner &use =
                             tracingRunner && static_cast<long>(k) == options.traceTrial ? *tracingRunner : runner;
                         trial.metrics = use.run(trial.starts, trial.seed);

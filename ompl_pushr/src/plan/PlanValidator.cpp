@@ -530,7 +530,8 @@ namespace ompl_pushr
                     // A sweep along x: a pair further apart in x than both the overlap reach and the closest
                     // distance so far can neither overlap nor lower minRobotDistance, so the result is the
                     // all-pairs one at O(n log n + close pairs) instead of O(n^2) per instant.
-                    std::sort(byX.begin(), byX.end(), [&](std::size_t a, std::size_t b)
+                    std::sort(byX.begin(), byX.end(),
+                              [&](std::size_t a, std::size_t b)
                               { return poses[a].x < poses[b].x || (poses[a].x == poses[b].x && a < b); });
                     std::vector<std::pair<std::size_t, std::size_t>> overlapping;
                     for (std::size_t a = 0; a < byX.size(); ++a)

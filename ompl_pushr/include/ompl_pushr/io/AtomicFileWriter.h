@@ -2,6 +2,7 @@
 #define OMPL_PUSHR_IO_ATOMIC_FILE_WRITER_H
 
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "ompl_pushr/io/OutputTarget.h"
@@ -13,11 +14,11 @@ namespace ompl_pushr
         Where the output goes is resolveOutputFile()'s answer: a symbolic link is followed (the file
         it points to is replaced, the link stays), a character device such as /dev/null or a standard
         stream (/dev/stdout) is written in place, and FIFOs, folders and read-only files are refused
-        with OutputTargetError. A regular file is written to a temporary beside it with a unique name
-        (created exclusively, so two writers never share one), which commit() renames over the file,
-        keeping the file's permissions. A writer destroyed without commit() (an exception, a failed
-        run) removes its temporary and leaves no output behind; after
-        removeTemporariesOnSignals(), so does a SIGINT or SIGTERM. */
+        with OutputTargetError; a standard stream is written through the process's own descriptor, so
+        the content lands after what the process printed there before. A regular file is written to a temporary beside
+       it with a unique name (created exclusively, so two writers never share one), which commit() renames over the
+       file, keeping the file's permissions. A writer destroyed without commit() (an exception, a failed run) removes
+       its temporary and leaves no output behind; after removeTemporariesOnSignals(), so does a SIGINT or SIGTERM. */
     class AtomicFileWriter
     {
     public:
@@ -29,7 +30,7 @@ namespace ompl_pushr
         AtomicFileWriter &operator=(const AtomicFileWriter &) = delete;
 
         /** \brief The stream to write the content to. */
-        std::ostream &stream() { return out_; }
+        std::ostream &stream() { return *out_; }
 
         /** \brief Flushes, closes and renames the temporary onto the target; throws std::runtime_error
             naming the file if any step fails. */
@@ -40,12 +41,15 @@ namespace ompl_pushr
 
     private:
         void discardTemporary();
+        void writeInPlace();
 
         std::string path_;
         ResolvedOutput target_;
         std::string temporaryPath_;
         int registrySlot_{-1};
-        std::ofstream out_;
+        std::ofstream file_;          ///< the temporary
+        std::ostringstream inPlace_;  ///< the content for a device or a stream, written by commit()
+        std::ostream *out_{nullptr};
         bool committed_{false};
     };
 

@@ -44,6 +44,10 @@ namespace ompl_pushr
             as given for a standard stream. */
         std::string path;
         OutputMode mode{OutputMode::Replace};
+        /** \brief For a standard stream, the process's descriptor it names (1 for /dev/stdout), written
+            through directly so that the output and what the process prints share one file offset;
+            -1 otherwise. */
+        int descriptor{-1};
     };
 
     /** \brief Resolves a file output and checks that it can be written without destroying anything:
