@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "detail/FileKind.h"
 #include "ompl_pushr/io/InputError.h"
 #include "ompl_pushr/io/ResourceLimits.h"
 
@@ -14,24 +15,6 @@ namespace ompl_pushr
 {
     namespace
     {
-        /** What a file of this mode is, for a message refusing it; empty for a regular file. */
-        std::string nonRegularKind(mode_t mode)
-        {
-            if (S_ISREG(mode))
-                return "";
-            if (S_ISDIR(mode))
-                return "a folder";
-            if (S_ISCHR(mode))
-                return "a character device";
-            if (S_ISBLK(mode))
-                return "a block device";
-            if (S_ISFIFO(mode))
-                return "a FIFO (named pipe)";
-            if (S_ISSOCK(mode))
-                return "a socket";
-            return "not a regular file";
-        }
-
         std::string tooLarge(const std::string &what)
         {
             return "too large for " + what + ": the limit is " + std::to_string(limits::kMaxInputFileBytes) + " bytes";
@@ -62,9 +45,8 @@ namespace ompl_pushr
                 errno == ENOENT ? std::string("no such file") : std::string("cannot be read: ") + std::strerror(errno));
         const auto refuse = [&](mode_t mode)
         {
-            const std::string kind = nonRegularKind(mode);
-            if (!kind.empty())
-                throw InputError(path, "", "is " + kind + ", not " + what);
+            if (!S_ISREG(mode))
+                throw InputError(path, "", "is " + detail::fileKind(mode) + ", not " + what);
         };
         refuse(status.st_mode);
         if (static_cast<std::uintmax_t>(status.st_size) > limits::kMaxInputFileBytes)

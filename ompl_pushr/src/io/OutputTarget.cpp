@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <regex>
 
+#include "detail/FileKind.h"
+
 namespace ompl_pushr
 {
     namespace fs = std::filesystem;
@@ -63,18 +65,6 @@ namespace ompl_pushr
         {
             const fs::path parent = file.parent_path();
             return parent.empty() ? std::string(".") : parent.string();
-        }
-
-        /** What a non-regular file is, in a refusal. */
-        std::string specialKind(mode_t mode)
-        {
-            if (S_ISFIFO(mode))
-                return "a FIFO (named pipe)";
-            if (S_ISSOCK(mode))
-                return "a socket";
-            if (S_ISBLK(mode))
-                return "a block device";
-            return "a special file";
         }
 
         /** Throws unless \e folder exists and the command may create files in it. */
@@ -171,7 +161,7 @@ namespace ompl_pushr
             return {target.string(), OutputMode::InPlace, -1};
         if (!S_ISREG(status.st_mode))
             throw OutputTargetError(option, path,
-                                    "is " + specialKind(status.st_mode) +
+                                    "is " + detail::fileKind(status.st_mode) +
                                         "; outputs are regular files, character devices such as /dev/null, or "
                                         "/dev/stdout");
         // Root may write anything; a file nobody may write is still not ours to replace.
