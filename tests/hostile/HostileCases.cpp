@@ -57,7 +57,7 @@ task2: [[3, 2.5, 1.5708], [3, 4.5, 1.5708]]
             out << "num_agent: " << robots << "\nnum_task: " << blocks << "\nnum_waypoint: 2\nscale: " << scale
                 << "\nminx: 0\nminy: 0\nmaxx: " << side << "\nmaxy: " << side << "\n";
             for (std::size_t i = 0; i < robots; ++i)
-                out << "car" << i + 1 << ": [" << (i % 40) * 1.75 + 1 << ", " << (i / 40) * 1.0 + 0.5 << ", 1.5708]\n";
+                out << "car" << i + 1 << ": [" << (i % 40) * 1.75 + 1 << "," << (i / 40) * 1.0 + 0.5 << ",1.5708]\n";
             for (std::size_t j = 0; j < blocks; ++j)
                 out << "task" << j + 1 << ": [[" << (j % 40) * 1.75 + 1 << ", " << (j / 40) * 1.0 + 0.4 * side
                     << ", 1.5708], [" << (j % 40) * 1.75 + 1 << ", " << (j / 40) * 1.0 + 0.6 * side << ", 1.5708]]\n";
@@ -75,8 +75,8 @@ task2: [[3, 2.5, 1.5708], [3, 4.5, 1.5708]]
             {
                 const double x = 3.0 + static_cast<double>(i % columns) * 6.0;
                 const double y = 3.0 + static_cast<double>(i / columns) * 6.0;
-                out << "  - {name: agent" << i << ", start: [" << x << ", " << y << ", 0], goal: [" << x << ", "
-                    << height - y << ", 0]}\n";
+                out << "- {name: a" << i << ", start: [" << x << "," << y << ",0], goal: [" << x << "," << height - y
+                    << ",0]}\n";
             }
             return out.str();
         }
@@ -438,7 +438,7 @@ task2: [[3, 2.5, 1.5708], [3, 4.5, 1.5708]]
                 catalogue.add({name,
                                arguments,
                                {1},
-                               "the limit is 1048576 bytes",
+                               "the limit is 524288 bytes",
                                0.0,
                                [](const fs::path &dir)
                                {
@@ -452,12 +452,12 @@ task2: [[3, 2.5, 1.5708], [3, 4.5, 1.5708]]
                 {"ValidateJustOverTheSizeLimit",
                  {"validate", "{dir}/big.yaml"},
                  {1},
-                 "the limit is 1048576 bytes",
+                 "the limit is 524288 bytes",
                  0.0,
-                 withFile("big.yaml", [] { return kSmallScenario + "# " + std::string(1u << 20, 'x') + "\n"; }),
+                 withFile("big.yaml", [] { return kSmallScenario + "# " + std::string(1u << 19, 'x') + "\n"; }),
                  nullptr});
             // Just under the cap, and the worst kind for yaml-cpp's memory: one long flow sequence.
-            catalogue.add({"ValidateOneMegabyteOfNumbers",
+            catalogue.add({"ValidateHalfAMegabyteOfNumbers",
                            {"validate", "{dir}/numbers.yaml"},
                            {0},
                            "stdout:valid: 2 robots, 2 blocks",
@@ -466,7 +466,7 @@ task2: [[3, 2.5, 1.5708], [3, 4.5, 1.5708]]
                                     []
                                     {
                                         std::string text = kSmallScenario + "pad: [";
-                                        while (text.size() < (1u << 20) - 16)
+                                        while (text.size() < (1u << 19) - 16)
                                             text += "1.5, ";
                                         return text + "0]\n";
                                     }),
@@ -569,12 +569,20 @@ task2: [[3, 2.5, 1.5708], [3, 4.5, 1.5708]]
                            0.0,
                            nullptr,
                            nullptr});
+            // 10,000 agents take more than the file size limit; 2,000 fit in it and meet the agent cap.
             catalogue.add({"ClcbsTenThousandAgents",
+                           {"clcbs", "{dir}/in.yaml", "--time-limit", "1"},
+                           {1},
+                           "the limit is 524288 bytes",
+                           1.0,
+                           withFile("in.yaml", [] { return clcbsInstance(10000, 600, 3000); }),
+                           nullptr});
+            catalogue.add({"ClcbsTwoThousandAgents",
                            {"clcbs", "{dir}/in.yaml", "--time-limit", "1"},
                            {1},
                            "more than the limit of 1000 agents",
                            1.0,
-                           withFile("in.yaml", [] { return clcbsInstance(10000, 600, 3000); }),
+                           withFile("in.yaml", [] { return clcbsInstance(2000, 600, 600); }),
                            nullptr});
             catalogue.add({"ClcbsThousandAgentsEndByTheLimit",
                            {"clcbs", "{dir}/in.yaml", "--time-limit", "1"},
@@ -593,9 +601,16 @@ task2: [[3, 2.5, 1.5708], [3, 4.5, 1.5708]]
             catalogue.add({"AssignTenThousandAgents",
                            {"assign", "{dir}/in.yaml", "--time-limit", "1"},
                            {1},
-                           "more than the limit of 1000 agents",
+                           "the limit is 524288 bytes",
                            1.0,
                            withFile("in.yaml", [] { return ecbsTaInstance(10000, 200, 200); }),
+                           nullptr});
+            catalogue.add({"AssignTwoThousandAgents",
+                           {"assign", "{dir}/in.yaml", "--time-limit", "1"},
+                           {1},
+                           "more than the limit of 1000 agents",
+                           1.0,
+                           withFile("in.yaml", [] { return ecbsTaInstance(2000, 200, 200); }),
                            nullptr});
             catalogue.add({"AssignThousandAgentsEndByTheLimit",
                            {"assign", "{dir}/in.yaml", "--time-limit", "1"},

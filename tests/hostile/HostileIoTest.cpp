@@ -229,6 +229,6 @@ TEST_F(IoLimits, InputsAboveTheSizeLimitAreRefused)
     }
     catch (const InputError &error)
     {
-        EXPECT_EQ(error.problem(), "too large for a scenario file: the limit is 1048576 bytes");
+        EXPECT_EQ(error.problem(), "too large for a scenario file: the limit is 524288 bytes");
     }
 }

@@ -14,9 +14,10 @@
     300 m map) and keep any accepted input within about 1 GB of memory. */
 namespace ompl_pushr::limits
 {
-    /** \brief Largest input file (scenario, instance, plan, MPC parameters), bytes. yaml-cpp needs
-        about 100 bytes of memory per byte of text, so this keeps parsing near 100 MB and 0.5 s. */
-    constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t(1) << 20;
+    /** \brief Largest input file (scenario, instance, plan, MPC parameters), bytes: four times the largest
+        bundled file, and room for every instance within the caps below. yaml-cpp needs about 100 bytes
+        of memory per byte of text, so this keeps parsing near 50 MB and 0.3 s. */
+    constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t(1) << 19;
 
     /** \brief Most robots of a scenario (`num_agent`) and agents of a CL-CBS or ECBS-TA instance. */
     constexpr std::size_t kMaxRobots = 1000;
@@ -58,8 +59,9 @@ namespace ompl_pushr::limits
     /** \brief Time limits at or above this (and infinity) mean "no limit". */
     constexpr double kUnlimitedTime = kUnlimitedSeconds;
 
-    /** \brief Grace beyond a command's time limit for the set-up and tear-down around the search:
-        the command ends within max(limit * kTimeLimitGraceFraction, kTimeLimitGraceSeconds). */
+    /** \brief Grace beyond a command's time limit for what cannot be interrupted around the search
+        (parsing, the validator, writing): a command ends within limit + max(limit *
+        kTimeLimitGraceFraction, kTimeLimitGraceSeconds). */
     constexpr double kTimeLimitGraceFraction = 0.10;
     constexpr double kTimeLimitGraceSeconds = 0.5;
 }  // namespace ompl_pushr::limits
