@@ -38,6 +38,7 @@ namespace
         unsigned jobs{1};
         std::string planner{"clcbs"};
         unsigned batch{10};
+        std::string format{"auto"};
         std::string filter;
         std::string csv;
         double memoryLimitMb{4096.0};
@@ -81,17 +82,21 @@ namespace
     {
         Group group;
         std::smatch match;
-        if (std::regex_search(relativePath, match, std::regex(R"(map(\d+)by(\d+))")))
+        if (std::regex_search(relativePath, match, std::regex(R"(map_?(\d+)by(\d+))")))
         {
             group.width = std::stoi(match[1]);
             group.height = std::stoi(match[2]);
         }
         if (std::regex_search(relativePath, match, std::regex(R"(agents(\d+))")))
             group.agents = std::stoi(match[1]);
-        if (std::regex_search(relativePath, match, std::regex(R"((?:^|/)(empty|obstacle)/)")))
-            group.kind = match[1];
-        else
-            group.kind = fs::path(relativePath).parent_path().string();
+        // The kind is the innermost folder that names neither the map nor the agent count: empty,
+        // obstacle, room, ...
+        const std::regex counts(R"(map_?\d+by\d+|agents\d+)");
+        for (const auto &part : fs::path(relativePath).parent_path())
+            if (!std::regex_match(part.string(), counts))
+                group.kind = part.string();
+        if (group.kind.empty())
+            group.kind = "-";
         return group;
     }
 
@@ -194,7 +199,8 @@ namespace
                                                   instance,        "--json",
                                                   "--time-limit",  std::to_string(settings_.timeLimit),
                                                   "--planner",     settings_.planner,
-                                                  "--batch",       std::to_string(settings_.batch)};
+                                                  "--batch",       std::to_string(settings_.batch),
+                                                  "--format",      settings_.format};
             const std::string out = outputOf(index, "out").string();
             const std::string err = outputOf(index, "err").string();
             std::cout.flush();
@@ -414,8 +420,21 @@ namespace
                       << (groupFailures == 0 ? std::string("0") : "**" + std::to_string(groupFailures) + "**")
                       << " |\n";
         }
-        std::cout << "\ntotal: " << solved << "/" << outcomes.size() << " solved and validated, peak memory "
+        std::cout << "\ntotal: " << solved << "/" << outcomes.size() << " solved and validated ("
+                  << fixed(static_cast<double>(solved) / static_cast<double>(outcomes.size()), 3) << "), peak memory "
                   << fixed(peak, 0) << " MB, " << failures << " validator failures\n";
+        std::map<std::string, std::pair<std::size_t, std::size_t>> byKind;  // kind -> (validated, all)
+        for (const Outcome &outcome : outcomes)
+        {
+            auto &[validated, all] = byKind[outcome.group.kind];
+            validated += outcome.validated ? 1 : 0;
+            ++all;
+        }
+        std::cout << "by kind:";
+        for (const auto &[kind, counts] : byKind)
+            std::cout << " " << kind << " " << counts.first << "/" << counts.second << " ("
+                      << fixed(static_cast<double>(counts.first) / static_cast<double>(counts.second), 3) << ");";
+        std::cout << "\n";
         std::map<std::string, std::size_t> byStatus;
         for (const Outcome &outcome : outcomes)
             ++byStatus[outcome.status];
@@ -457,8 +476,8 @@ int main(int argc, char **argv)
     po::options_description options(
         "usage: clcbs_suite [FOLDER] [options]\n\n"
         "Runs `pushr clcbs --json` on every *.yaml below FOLDER (default: the bundled CL-CBS benchmark, "
-        "benchmarks/data/clcbs), one "
-        "process per instance, and summarises per map size x agent count x empty/obstacle");
+        "benchmarks/data/clcbs; or a CSDO checkout's benchmark/ folder), one process per instance, and summarises "
+        "per map size x agent count x kind (empty, obstacle, room: the innermost other folder)");
     options.add_options()("help,h", "show this help")(
         "folder",
         po::value<std::string>(&settings.folder)->default_value(OMPL_PUSHR_SOURCE_DIR "/benchmarks/data/clcbs"),
@@ -467,6 +486,8 @@ int main(int argc, char **argv)
         "jobs,j", po::value<unsigned>(&settings.jobs)->default_value(1), "instances run in parallel")(
         "planner", po::value<std::string>(&settings.planner)->default_value("clcbs"), "clcbs or pp")(
         "batch", po::value<unsigned>(&settings.batch)->default_value(10), "CL-CBS batch size (0 = all agents jointly)")(
+        "format", po::value<std::string>(&settings.format)->default_value("auto"),
+        "instance convention passed to pushr clcbs: auto, clcbs or csdo")(
         "filter", po::value<std::string>(&settings.filter),
         "regular expression searched in the path relative to FOLDER, e.g. '_ex[0-2]\\.yaml$'")(
         "csv", po::value<std::string>(&settings.csv), "write one row per instance to this CSV file")(
@@ -492,6 +513,8 @@ int main(int argc, char **argv)
             throw po::error("--time-limit must be positive");
         if (settings.planner != "clcbs" && settings.planner != "pp")
             throw po::error("--planner must be clcbs or pp");
+        if (settings.format != "auto" && settings.format != "clcbs" && settings.format != "csdo")
+            throw po::error("--format must be auto, clcbs or csdo");
     }
     catch (const po::error &e)
     {

@@ -87,10 +87,9 @@ TEST_F(ClcbsCommand, PrioritizedPlannerAndUnbatchedSearchAlsoValidate)
     }
 }
 
-// Robot 2 starts 1 cm from an obstacle: closer than the swept check's default tolerance, so the
-// first search sees no way out. A near-touch is no proof, and the retry with a finer tolerance
-// must find the plan, for CL-CBS and the prioritized planner alike (the original benchmark's only false "infeasible" in
-// our runs).
+// Robot 2 starts 1 cm from an obstacle: the old swept check, which counted a near-touch within 2 % of
+// the car's length as contact, saw no way out and called it infeasible (the original benchmark's only
+// false "infeasible" in our runs). The exact check plans it, with CL-CBS and the prioritized planner.
 TEST_F(ClcbsCommand, StartNearlyTouchingAnObstacleIsSolvedNotInfeasible)
 {
     const std::string instance =

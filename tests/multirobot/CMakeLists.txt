@@ -4,3 +4,8 @@ ompl_pushr_add_test(clcbs_search_test
 ompl_pushr_add_test(multirobot_ompl_test
     SOURCES multirobot_ompl_test.cpp
     DEPENDS ompl_pushr::multirobot ompl_pushr::plan yaml-cpp)
+ompl_pushr_add_test(swept_footprint_test
+    SOURCES swept_footprint_test.cpp
+    DEPENDS ompl_pushr::multirobot)
+# The swept kernels are private headers of the multirobot library.
+target_include_directories(swept_footprint_test PRIVATE ${PROJECT_SOURCE_DIR}/ompl_pushr/src/multirobot)

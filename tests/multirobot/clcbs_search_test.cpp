@@ -1,6 +1,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <queue>
 #include <tuple>
 
@@ -292,6 +293,43 @@ TEST_F(CLCBSSearchTest, InfeasibleProblemsAreReportedNotSearched)
     MultiRobotProblem walledOff = base;
     walledOff.environment.boxObstacles.push_back({2.0, 3.0, 0.0, 0.2, 3.5});
     expectInfeasible(walledOff, InfeasibilityReason::Unreachable);
+}
+
+// The swept checks are exact: a car that starts 1 mm beside an obstacle and drives past it takes the
+// straight path; 1 mm of overlap forces a detour that keeps clear of it.
+TEST_F(CLCBSSearchTest, OneMillimetreDecidesBetweenTheStraightPathAndADetour)
+{
+    for (const double clearance : {1e-3, -1e-3})
+    {
+        MultiRobotProblem problem = test::mushrArena({{1.0, 3.0, 0.0}}, {{3.0, 3.0, 0.0}});
+        const Footprint &car = problem.robots[0].footprint;
+        const double radius = 0.05;
+        // Beside the car's left side at the start, and one beside its path halfway.
+        problem.environment.circleObstacles = {{1.1, 3.0 + car.halfWidth + radius + 1e-3, radius},
+                                               {2.0, 3.0 + car.halfWidth + radius + clearance, radius}};
+        const MultiRobotSolution solution = CLCBSSearch(problem).solve(30.0);
+        ASSERT_EQ(solution.status, PlanningStatus::Solved) << clearance << ": " << solution.message;
+        EXPECT_TRUE(validatePlan(problem, solution.trajectories).valid) << clearance;
+        if (clearance > 0.0)
+            EXPECT_NEAR(solution.cost, 2.0, 1e-9);  // ten straight steps of 0.2 m
+        else
+            EXPECT_GT(solution.cost, 2.0 + 1e-6);
+        // Dense sampling of every motion: the footprint never touches either disc.
+        double least = INFINITY;
+        const Trajectory &trajectory = solution.trajectories[0];
+        for (std::size_t k = 0; k + 1 < trajectory.size(); ++k)
+        {
+            const std::optional<ArcMotion> motion = reconstructArc(trajectory[k].pose, trajectory[k + 1].pose,
+                                                                   trajectory[k].direction != Direction::Reverse, 1e-9);
+            ASSERT_TRUE(motion.has_value());
+            for (int sample = 0; sample <= 200; ++sample)
+                for (const Circle &disc : problem.environment.circleObstacles)
+                    least = std::min(
+                        least, signedDistance(car.at(poseAlongArc(trajectory[k].pose, *motion, sample / 200.0)), disc));
+        }
+        EXPECT_GT(least, 0.0) << clearance;
+        EXPECT_LE(least, 1e-3 + 1e-9) << clearance;  // it does pass the start's disc at 1 mm
+    }
 }
 
 TEST_F(CLCBSSearchTest, TimeLimitIsHonoured)

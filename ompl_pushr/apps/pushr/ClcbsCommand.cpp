@@ -2,6 +2,7 @@
 // the independent validator and writes it in the original's output schema.
 #include <cmath>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -31,17 +32,20 @@ namespace ompl_pushr::cli
     {
         po::options_description visible(
             "usage: pushr clcbs INSTANCE.yaml -o SOLUTION.yaml [--time-limit S] [--batch K] [--planner clcbs|pp] "
-            "[--json]\n\n"
-            "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format) with the original's car, checks the plan "
-            "with the independent plan validator and writes it in the original's output schema (makespan and "
-            "flowtime in its units: steps * 2.118). Exit 0 solved and validated, 3 timeout or infeasible (no "
-            "output file), 4 if the plan fails validation (a planner bug)");
+            "[--format auto|clcbs|csdo] [--json]\n\n"
+            "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format, or CSDO's: obstacles [x, y, r], yaw "
+            "counter-clockwise) with the original's car, checks the plan with the independent plan validator and "
+            "writes it in the original's output schema, yaw in the instance's convention (makespan and flowtime in "
+            "its units: steps * 2.118). Exit 0 solved and validated, 3 timeout or infeasible (no output file), 4 if "
+            "the plan fails validation (a planner bug)");
         visible.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
                                                           "solution file to write (only when solved)")(
             "time-limit", po::value<double>()->default_value(60.0), "seconds of planning")(
             "batch", po::value<unsigned>()->default_value(CLCBSParameters::originalBenchmark().batchSize),
             "agents planned jointly per batch; later batches avoid earlier ones (0 = all at once)")(
             "planner", po::value<std::string>()->default_value("clcbs"), "clcbs or pp (prioritized planning)")(
+            "format", po::value<std::string>()->default_value("auto"),
+            "instance convention: clcbs, csdo, or auto (obstacles [x, y, r] or none: csdo)")(
             "json", "print one JSON object instead of the summary");
         po::options_description all;
         all.add(visible).add_options()("instance", po::value<std::string>()->required(), "instance file");
@@ -64,11 +68,15 @@ namespace ompl_pushr::cli
                     throw po::error("--planner must be clcbs or pp, not '" + planner + "'");
                 if (!(timeLimit > 0.0))
                     throw po::error("--time-limit must be positive");
+                const std::optional<ClcbsFormat> format = parseClcbsFormat(values["format"].as<std::string>());
+                if (!format)
+                    throw po::error("--format must be auto, clcbs or csdo, not '" + values["format"].as<std::string>() +
+                                    "'");
 
                 ClcbsInstance instance;
                 try
                 {
-                    instance = readClcbsInstance(path);
+                    instance = readClcbsInstance(path, *format);
                 }
                 catch (const InputError &error)
                 {
@@ -103,6 +111,7 @@ namespace ompl_pushr::cli
                     nlohmann::json out{
                         {"command", "clcbs"},
                         {"instance", path},
+                        {"format", toString(instance.format)},
                         {"planner", planner},
                         {"batch", parameters.batchSize},
                         {"agents", instance.problem.robotCount()},

@@ -34,10 +34,16 @@ namespace ompl_pushr
         constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
         constexpr double kBoundsTolerance = 1e-9;
 
+        /** The yaw of the format in our counter-clockwise convention, and back (an involution). */
+        double ourYaw(double yaw, ClcbsFormat format)
+        {
+            return normalizeAngle(format == ClcbsFormat::Clcbs ? -yaw : yaw);
+        }
+
         class InstanceReader
         {
         public:
-            explicit InstanceReader(std::string path) : path_(std::move(path)) {}
+            InstanceReader(std::string path, ClcbsFormat format) : path_(std::move(path)), format_(format) {}
 
             ClcbsInstance read()
             {
@@ -49,6 +55,7 @@ namespace ompl_pushr
                 ClcbsInstance instance;
                 instance.path = path_;
                 readMap(require(root, "map", ""), instance);
+                instance.format = format_;
                 readAgents(require(root, "agents", ""), instance);
 
                 MultiRobotProblem &problem = instance.problem;
@@ -142,7 +149,7 @@ namespace ompl_pushr
                 return values;
             }
 
-            void readMap(const YAML::Node &map, ClcbsInstance &instance) const
+            void readMap(const YAML::Node &map, ClcbsInstance &instance)
             {
                 if (!map.IsMap())
                     fail("map", "expected a mapping with 'dimensions' and 'obstacles'", describeNode(map));
@@ -160,18 +167,26 @@ namespace ompl_pushr
                 environment.boundsMargin = 0.0;
 
                 const YAML::Node obstacles = map["obstacles"];
-                if (!obstacles.IsDefined() || obstacles.IsNull())
-                    return;
-                if (!obstacles.IsSequence())
-                    fail("map.obstacles", "expected a list of [x, y] points", describeNode(obstacles));
-                for (std::size_t i = 0; i < obstacles.size(); ++i)
+                const bool listed = obstacles.IsDefined() && !obstacles.IsNull();
+                if (listed && !obstacles.IsSequence())
+                    fail("map.obstacles", "expected a list of [x, y] or [x, y, r] obstacles", describeNode(obstacles));
+                const std::size_t count = listed ? obstacles.size() : 0;
+                if (format_ == ClcbsFormat::Auto)
+                    format_ = count > 0 && obstacles[0].IsSequence() && obstacles[0].size() == 2 ? ClcbsFormat::Clcbs
+                                                                                                 : ClcbsFormat::Csdo;
+                const std::size_t arity = format_ == ClcbsFormat::Clcbs ? 2 : 3;
+                for (std::size_t i = 0; i < count; ++i)
                 {
-                    const std::vector<double> point = numbers(obstacles[i], elementKey("map.obstacles", i), 2);
-                    // The generator pads empty maps with [-1, -1]; the original inserts it as an
+                    const std::string key = elementKey("map.obstacles", i);
+                    const std::vector<double> values = numbers(obstacles[i], key, arity);
+                    // The generators pad empty maps with [-1, -1]; the original inserts it as an
                     // obstacle that lies outside the map and never matters.
-                    if (point[0] == -1.0 && point[1] == -1.0)
+                    if (values[0] == -1.0 && values[1] == -1.0)
                         continue;
-                    environment.circleObstacles.push_back({point[0], point[1], ClcbsOriginalCar::kObstacleRadius});
+                    const double radius = arity == 3 ? values[2] : ClcbsOriginalCar::kObstacleRadius;
+                    if (!(radius > 0.0))
+                        fail(elementKey(key, 2), "the radius must be positive", formatNumber(radius));
+                    environment.circleObstacles.push_back({values[0], values[1], radius});
                 }
             }
 
@@ -184,7 +199,7 @@ namespace ompl_pushr
                 if (values[1] < -kBoundsTolerance || values[1] > instance.height + kBoundsTolerance)
                     fail(elementKey(key, 1), "y outside the map [0, " + formatNumber(instance.height) + "]",
                          formatNumber(values[1]));
-                return {values[0], values[1], normalizeAngle(-values[2])};
+                return {values[0], values[1], ourYaw(values[2], format_)};
             }
 
             void readAgents(const YAML::Node &agents, ClcbsInstance &instance) const
@@ -219,6 +234,7 @@ namespace ompl_pushr
             }
 
             std::string path_;
+            ClcbsFormat format_;
         };
 
         /** The index of the first point from which the trajectory stands still to its end. */
@@ -239,9 +255,30 @@ namespace ompl_pushr
         }
     }  // namespace
 
-    ClcbsInstance readClcbsInstance(const std::string &path)
+    const char *toString(ClcbsFormat format)
     {
-        return InstanceReader(path).read();
+        switch (format)
+        {
+            case ClcbsFormat::Clcbs:
+                return "clcbs";
+            case ClcbsFormat::Csdo:
+                return "csdo";
+            default:
+                return "auto";
+        }
+    }
+
+    std::optional<ClcbsFormat> parseClcbsFormat(const std::string &name)
+    {
+        for (const ClcbsFormat format : {ClcbsFormat::Auto, ClcbsFormat::Clcbs, ClcbsFormat::Csdo})
+            if (name == toString(format))
+                return format;
+        return std::nullopt;
+    }
+
+    ClcbsInstance readClcbsInstance(const std::string &path, ClcbsFormat format)
+    {
+        return InstanceReader(path, format).read();
     }
 
     std::vector<double> arrivalTimes(const std::vector<Trajectory> &trajectories)
@@ -296,7 +333,7 @@ namespace ompl_pushr
                 out << YAML::BeginMap;
                 out << YAML::Key << "x" << YAML::Value << point.pose.x;
                 out << YAML::Key << "y" << YAML::Value << point.pose.y;
-                out << YAML::Key << "yaw" << YAML::Value << normalizeAngle(-point.pose.yaw);
+                out << YAML::Key << "yaw" << YAML::Value << ourYaw(point.pose.yaw, instance.format);
                 const double steps = point.time / stepDuration;
                 out << YAML::Key << "t" << YAML::Value;
                 if (std::abs(steps - std::round(steps)) < 1e-6)

@@ -1,6 +1,7 @@
 #ifndef OMPL_PUSHR_IO_CLCBS_INSTANCE_FORMAT_H
 #define OMPL_PUSHR_IO_CLCBS_INSTANCE_FORMAT_H
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,11 +47,30 @@ namespace ompl_pushr
         static RobotModel robotModel();
     };
 
+    /** \brief The two conventions of the CL-CBS instance format in use.
+
+        CSDO (Yang et al., "CSDO: Enhancing Efficiency and Success in Large-Scale Multi-Vehicle
+        Trajectory Planning", RA-L 2024; YangSVM/CSDOTrajectoryPlanning) keeps CL-CBS's car and schema
+        but gives every obstacle its own radius and measures yaw counter-clockwise. */
+    enum class ClcbsFormat
+    {
+        Auto,   ///< detect from the file (see readClcbsInstance())
+        Clcbs,  ///< APRIL-ZJU/CL-CBS: obstacles `[x, y]` of radius 0.8, yaw clockwise-positive
+        Csdo    ///< CSDO: obstacles `[x, y, r]`, yaw counter-clockwise-positive (ours)
+    };
+
+    /** \brief "auto", "clcbs" or "csdo". */
+    const char *toString(ClcbsFormat format);
+
+    /** \brief The format named "auto", "clcbs" or "csdo"; std::nullopt for any other name. */
+    std::optional<ClcbsFormat> parseClcbsFormat(const std::string &name);
+
     /** \brief One CL-CBS benchmark instance, ready to plan. */
     struct ClcbsInstance
     {
-        std::string path;   ///< the file it was read from
-        double width{0.0};  ///< map dimensions, m
+        std::string path;                        ///< the file it was read from
+        ClcbsFormat format{ClcbsFormat::Clcbs};  ///< the convention it was read in (never Auto)
+        double width{0.0};                       ///< map dimensions, m
         double height{0.0};
         std::vector<std::string> agentNames;  ///< as in the file, in robot order
         MultiRobotProblem problem;            ///< the original's car for every agent
@@ -71,14 +91,18 @@ namespace ompl_pushr
 
     /** \brief Reads a CL-CBS benchmark instance: `map: {dimensions: [W, H], obstacles: [[x, y], ...]}`
         ([-1, -1] entries are placeholders and skipped) and `agents: [{name, start: [x, y, yaw],
-        goal: [x, y, yaw]}]`, yaw clockwise-positive. Throws InputError naming the file, the key and
-        the value on anything malformed: unknown keys, non-numbers, NaN, no agents, duplicate names,
-        a start or goal outside the map.
+        goal: [x, y, yaw]}]`, yaw clockwise-positive; or a CSDO instance, the same with obstacles
+        `[x, y, r]` and yaw counter-clockwise-positive. With ClcbsFormat::Auto the obstacles decide:
+        three numbers each is CSDO, two is CL-CBS, and a map without any obstacle entry is CSDO's (the
+        CL-CBS generator always writes a [-1, -1] placeholder). Throws InputError naming the file, the
+        key and the value on anything malformed: unknown keys, non-numbers, NaN, obstacles of mixed
+        or wrong arity, a radius that is not positive, no agents, duplicate names, a start or goal
+        outside the map.
 
         The original's config.yaml loader reads penaltyReversing and penaltyCOD from the
         penaltyTurning key (so it actually ran with 1.5 for all three); we use the values the file
         states (2.0 and 2.0). */
-    ClcbsInstance readClcbsInstance(const std::string &path);
+    ClcbsInstance readClcbsInstance(const std::string &path, ClcbsFormat format = ClcbsFormat::Auto);
 
     /** \brief The time at which each robot reaches its final pose for good: the first point after
         which the trajectory no longer moves (0 for an empty trajectory). */
@@ -89,7 +113,7 @@ namespace ompl_pushr
 
     /** \brief Writes \e solution in the original's output schema, atomically:
         `statistics: {cost, makespan, flowtime, runtime}` and `schedule: {agentK: [{x, y, yaw, t}, ...]}`,
-        yaw clockwise-positive, t the integer step index, each agent's schedule ending when it
+        yaw in the instance file's convention, t the integer step index, each agent's schedule ending when it
         arrives (as the original's do). Throws std::runtime_error if the file cannot be written. */
     void writeClcbsSolution(const std::string &path, const ClcbsInstance &instance, const MultiRobotSolution &solution);
 }  // namespace ompl_pushr

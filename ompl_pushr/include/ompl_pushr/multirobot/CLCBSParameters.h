@@ -53,9 +53,11 @@ namespace ompl_pushr
         double closedSetXYResolution{0.0};
         /** \brief Closed-set cell size in yaw, radians; 0 = the robot's heading change per arc step. */
         double closedSetYawResolution{0.0};
-        /** \brief Conservatism of swept collision checks, metres: the bisection stops once the
-            footprints' displacement bound within a sub-interval is this small and then counts a
-            contact. 0 = 2 % of the shortest footprint length. */
+        /** \brief Resolution of the one swept check that is not closed-form, metres: two robots that
+            turn by different angles in the same step are compared by bisection on the exact distance
+            of their footprints, and footprints closer than this at some instant count as touching.
+            Every other swept check (obstacles, workspace bounds, constraints, parked robots, robots
+            turning alike) is exact. 0 = 0.1 % of the shortest footprint length. */
         double sweepTolerance{0.0};
         /** \brief Node cap of one low-level search (bounds its memory: ~120 bytes per node). */
         std::size_t lowLevelNodeLimit{1000000};

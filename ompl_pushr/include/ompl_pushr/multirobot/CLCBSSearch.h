@@ -27,8 +27,10 @@ namespace ompl_pushr
         footprints; each branch forbids one robot the other's footprint for a few steps and replans
         that robot only. Optional batch mode plans groups of robots one after the other.
 
-        Every plan is collision-free under conservative swept checks (obstacles always; robots
-        between steps with CLCBSParameters::checkBetweenSteps). Same input, same plan. */
+        Every plan is collision-free under swept checks (obstacles always; robots between steps with
+        CLCBSParameters::checkBetweenSteps) that are exact, no tolerance, except between two robots
+        that turn by different angles in a step (CLCBSParameters::sweepTolerance). Same input, same
+        plan. */
     class CLCBSSearch
     {
     public:

@@ -105,12 +105,12 @@ namespace ompl_pushr::detail
             }
 
             /** Whether members a and b collide in step (swept) or at instant (instant-only) \e step. */
-            bool collide(const TreeNode &node, int a, int b, int step, SweptContact *contact) const
+            bool collide(const TreeNode &node, int a, int b, int step) const
             {
                 const SweptFootprint sweepA = sweepOf(node, a, step);
                 const SweptFootprint sweepB = sweepOf(node, b, step);
                 if (swept())
-                    return sweptOverlap(sweepA, sweepB, context_.settings().sweepTolerance, contact);
+                    return sweptOverlap(sweepA, sweepB, context_.settings().sweepResolution);
                 const BoxFrame frameA = frameAt(sweepA, 0.0, 0.0);
                 const BoxFrame frameB = frameAt(sweepB, 0.0, 0.0);
                 return !boundingCirclesDisjoint(frameA, frameB) && overlaps(frameA, frameB);
@@ -128,7 +128,7 @@ namespace ompl_pushr::detail
                 const int end = swept() ? last : last + 1;
                 PairConflicts pair{std::numeric_limits<int>::max(), 0};
                 for (int step = 0; step < end; ++step)
-                    if (collide(node, a, b, step, nullptr))
+                    if (collide(node, a, b, step))
                     {
                         pair.firstStep = std::min(pair.firstStep, step);
                         ++pair.count;
@@ -148,14 +148,12 @@ namespace ompl_pushr::detail
                 const SweptFootprint sweepB = sweepOf(node, b, step);
                 if (swept())
                 {
-                    SweptContact contact;
-                    sweptOverlap(sweepA, sweepB, context_.settings().sweepTolerance, &contact);
-                    // Inflated by the bisection's slack on both sides, each box is overlapped by the
-                    // other robot's footprint at the contact itself, so the constrained robot's old
-                    // motion is sure to violate its constraint (progress).
-                    const double slack = std::sqrt(2.0) * (contact.extraA + contact.extraB);
-                    conflict.forA = {frameAt(sweepB, contact.fraction, slack), step, step + window};
-                    conflict.forB = {frameAt(sweepA, contact.fraction, slack), step, step + window};
+                    // Grown by the gap left at the contact (none at a true overlap), each box is
+                    // overlapped by the other robot's footprint at the contact itself, so the
+                    // constrained robot's old motion is sure to violate its constraint (progress).
+                    const SweptContact contact = sweptContact(sweepA, sweepB, context_.settings().sweepResolution);
+                    conflict.forA = {frameAt(sweepB, contact.fraction, contact.gap), step, step + window};
+                    conflict.forB = {frameAt(sweepA, contact.fraction, contact.gap), step, step + window};
                 }
                 else
                 {

@@ -1,8 +1,5 @@
 #include "GroupedSearch.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "ConstraintTreeSearch.h"
 
 namespace ompl_pushr::detail
@@ -91,35 +88,12 @@ namespace ompl_pushr::detail
         return solution;
     }
 
-    namespace
-    {
-        MultiRobotSolution searchOnce(const MultiRobotProblem &problem, const CLCBSParameters &parameters,
-                                      const char *who, const GroupingPolicy &grouping,
-                                      const ompl::base::PlannerTerminationCondition &ptc, InfeasibilityReason &reason)
-        {
-            PlanningContext context(problem, parameters, who);
-            return runGroupedSearch(context, context.planningGroups(grouping.batchSize, grouping.startsFirst),
-                                    grouping.mergeOnFailure, ptc, reason);
-        }
-    }  // namespace
-
     MultiRobotSolution searchGroups(const MultiRobotProblem &problem, const CLCBSParameters &parameters,
                                     const char *who, const GroupingPolicy &grouping,
                                     const ompl::base::PlannerTerminationCondition &ptc, InfeasibilityReason &reason)
     {
-        MultiRobotSolution solution = searchOnce(problem, parameters, who, grouping, ptc, reason);
-        if (solution.status != PlanningStatus::Infeasible || reason != InfeasibilityReason::Unreachable || ptc)
-            return solution;
-        double shortest = INFINITY;
-        for (const RobotModel &robot : problem.robots)
-            shortest = std::min(shortest, robot.footprint.length());
-        CLCBSParameters finer = parameters;
-        finer.sweepTolerance = (parameters.sweepTolerance > 0.0 ? parameters.sweepTolerance : 0.02 * shortest) / 20.0;
-        InfeasibilityReason finerReason = InfeasibilityReason::None;
-        MultiRobotSolution retry = searchOnce(problem, finer, who, grouping, ptc, finerReason);
-        if (retry.status == PlanningStatus::Infeasible)
-            return solution;
-        reason = finerReason;
-        return retry;
+        PlanningContext context(problem, parameters, who);
+        return runGroupedSearch(context, context.planningGroups(grouping.batchSize, grouping.startsFirst),
+                                grouping.mergeOnFailure, ptc, reason);
     }
 }  // namespace ompl_pushr::detail

@@ -26,10 +26,7 @@ namespace ompl_pushr::detail
         bool mergeOnFailure{false};
     };
 
-    /** \brief Builds the planning context and runs runGroupedSearch. The swept checks count a
-        near-touch within sweepTolerance as contact, so a robot that starts or must pass closer than
-        that to an obstacle looks cut off; that is no proof, so an Unreachable result is retried once
-        with a twenty times finer tolerance before it is reported. */
+    /** \brief Builds the planning context and runs runGroupedSearch. */
     MultiRobotSolution searchGroups(const MultiRobotProblem &problem, const CLCBSParameters &parameters,
                                     const char *who, const GroupingPolicy &grouping,
                                     const ompl::base::PlannerTerminationCondition &ptc, InfeasibilityReason &reason);

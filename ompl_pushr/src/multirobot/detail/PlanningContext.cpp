@@ -166,7 +166,7 @@ namespace ompl_pushr::detail
         double shortest = INFINITY;
         for (const RobotModel &robot : problem.robots)
             shortest = std::min(shortest, robot.footprint.length());
-        settings_.sweepTolerance = parameters.sweepTolerance > 0.0 ? parameters.sweepTolerance : 0.02 * shortest;
+        settings_.sweepResolution = parameters.sweepTolerance > 0.0 ? parameters.sweepTolerance : 1e-3 * shortest;
 
         const Environment &environment = problem.environment;
         const WorkspaceBounds &bounds = environment.bounds;

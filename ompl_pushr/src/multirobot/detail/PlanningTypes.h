@@ -59,7 +59,7 @@ namespace ompl_pushr::detail
     {
         CLCBSParameters parameters;
         double stepLength{0.0};
-        double sweepTolerance{0.0};
+        double sweepResolution{0.0};  ///< of robot-robot checks that are not closed-form
         double xyResolution{0.0};
         double goalPositionTolerance{0.0};
         double goalYawTolerance{0.0};

@@ -147,7 +147,7 @@ namespace ompl_pushr::detail
             if (between)
             {
                 for (const SweptFootprint &body : moving.sweepsAt(step))
-                    if (sweptOverlap(body, goalBox, settings_.sweepTolerance))
+                    if (sweptOverlap(body, goalBox))
                     {
                         lastGoalBlocked_ = std::max(lastGoalBlocked_, step + 1);
                         break;
@@ -178,14 +178,13 @@ namespace ompl_pushr::detail
 
     bool SpaceTimeAStar::staticClear(const PoseFrame &from, const ArcMotion &motion) const
     {
-        return motion.isStill() ||
-               !query_->obstacles->collides(query_->robot->staticSweep(from, motion), settings_.sweepTolerance);
+        return motion.isStill() || !query_->obstacles->collides(query_->robot->staticSweep(from, motion));
     }
 
     bool SpaceTimeAStar::dynamicClear(const PoseFrame &from, const ArcMotion &motion, int step) const
     {
         const RobotPlanningModel &robot = *query_->robot;
-        const double tolerance = settings_.sweepTolerance;
+        const double resolution = settings_.sweepResolution;
         const ConstraintTable &constraints = *query_->constraints;
         const MovingObstacles &moving = *query_->moving;
         if (constraints.empty() && moving.empty())
@@ -194,13 +193,13 @@ namespace ompl_pushr::detail
         {
             const SweptFootprint body = robot.robotSweep(from, motion);
             for (std::uint32_t i : constraints.activeAt(step))
-                if (sweptOverlap(body, constraints[i].box, tolerance))
+                if (sweptOverlap(body, constraints[i].box))
                     return false;
             for (std::uint32_t i : constraints.activeAt(step + 1))
-                if (constraints[i].from == step + 1 && sweptOverlap(body, constraints[i].box, tolerance))
+                if (constraints[i].from == step + 1 && sweptOverlap(body, constraints[i].box))
                     return false;
             for (const SweptFootprint &other : moving.sweepsAt(step))
-                if (sweptOverlap(body, other, tolerance))
+                if (sweptOverlap(body, other, resolution))
                     return false;
             return true;
         }

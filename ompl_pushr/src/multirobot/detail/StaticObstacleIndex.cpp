@@ -91,17 +91,17 @@ namespace ompl_pushr::detail
         return static_cast<std::size_t>(fy) * cellsX_ + static_cast<std::size_t>(fx);
     }
 
-    bool StaticObstacleIndex::collides(const SweptFootprint &swept, double tolerance) const
+    bool StaticObstacleIndex::collides(const SweptFootprint &swept) const
     {
-        if (sweptLeavesBounds(swept, environment_, tolerance))
+        if (sweptLeavesBounds(swept, environment_))
             return true;
         const std::size_t cell = cellOf(swept.startX, swept.startY);
         const std::size_t circleCount = environment_.circleObstacles.size();
         for (std::uint32_t e = cellStart_[cell]; e < cellStart_[cell + 1]; ++e)
         {
             const std::uint32_t id = entries_[e];
-            const bool hit = id < circleCount ? sweptOverlap(swept, environment_.circleObstacles[id], tolerance)
-                                              : sweptOverlap(swept, boxes_[id - circleCount], tolerance);
+            const bool hit = id < circleCount ? sweptOverlap(swept, environment_.circleObstacles[id])
+                                              : sweptOverlap(swept, boxes_[id - circleCount]);
             if (hit)
                 return true;
         }

@@ -17,8 +17,8 @@ namespace ompl_pushr::detail
         /** \brief \e queryReach bounds SweptFootprint::reach of every motion that will be queried. */
         StaticObstacleIndex(Environment environment, double queryReach);
 
-        /** \brief Whether the motion violates the bounds policy or touches an obstacle. */
-        bool collides(const SweptFootprint &swept, double tolerance) const;
+        /** \brief Whether the motion violates the bounds policy or touches an obstacle (exact). */
+        bool collides(const SweptFootprint &swept) const;
 
         /** \brief Whether a footprint at rest collides (exact). */
         bool collides(const Footprint &footprint, const Pose2 &pose) const;
