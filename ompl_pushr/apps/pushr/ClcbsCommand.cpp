@@ -2,6 +2,7 @@
 // the independent validator and writes it in the original's output schema.
 #include <cmath>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -31,19 +32,23 @@ namespace ompl_pushr::cli
         CommandLine line(
             "clcbs",
             "usage: pushr clcbs INSTANCE.yaml -o SOLUTION.yaml [--time-limit S] [--batch K] [--planner clcbs|pp] "
-            "[--json]\n\n"
-            "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format) with the original's car, checks the plan "
-            "with the independent plan validator and writes it in the original's output schema (makespan and "
-            "flowtime in its units: steps * 2.118). Exit 0 solved and validated, 3 timeout or infeasible (no "
+            "[--format auto|clcbs|csdo] [--json]\n\n"
+            "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format, or CSDO's: obstacles [x, y, r], yaw "
+            "counter-clockwise) with the original's car, checks the plan with the independent plan validator and "
+            "writes it in the original's output schema, yaw in the instance's convention (makespan and flowtime in "
+            "its units: steps * 2.118). Exit 0 solved and validated, 3 timeout or infeasible (no "
             "output file), 4 if the plan fails validation (a planner bug)");
         double timeLimit = 60.0;
         unsigned batch = CLCBSParameters::originalBenchmark().batchSize;
         std::string planner = "clcbs";
+        std::string formatName = "auto";
         line.output("output,o", OutputKind::File, "solution file to write (only when solved)", Presence::Optional);
         line.timeLimit(&timeLimit, "seconds of the whole run, reading the instance included");
         line.number("batch", &batch, Range<unsigned>::between(0, static_cast<unsigned>(limits::kMaxRobots)),
                     "agents planned jointly per batch; later batches avoid earlier ones (0 = all at once)");
         line.choice("planner", &planner, {"clcbs", "pp"}, "clcbs or pp (prioritized planning)");
+        line.choice("format", &formatName, {"auto", "clcbs", "csdo"},
+                    "instance convention: clcbs, csdo, or auto (obstacles [x, y, r] or none: csdo)");
         line.flag("json", "print one JSON object instead of the summary");
         line.input("instance", "instance file");
 
@@ -55,11 +60,12 @@ namespace ompl_pushr::cli
                 const ompl::base::PlannerTerminationCondition ptc = timeLimitCondition(timeLimit);
                 const std::string path = *line.text("instance");
                 const bool json = line.has("json");
+                const ClcbsFormat format = *parseClcbsFormat(formatName);
 
                 ClcbsInstance instance;
                 try
                 {
-                    instance = readClcbsInstance(path);
+                    instance = readClcbsInstance(path, format);
                 }
                 catch (const InputError &error)
                 {
@@ -92,6 +98,7 @@ namespace ompl_pushr::cli
                     nlohmann::json out{
                         {"command", "clcbs"},
                         {"instance", path},
+                        {"format", toString(instance.format)},
                         {"planner", planner},
                         {"batch", parameters.batchSize},
                         {"agents", instance.problem.robotCount()},
