@@ -12,3 +12,5 @@ ompl_pushr_add_test(pipeline_cli_test SOURCES pipeline_cli_test.cpp DEPENDS nloh
 add_dependencies(pipeline_cli_test pushr)
 ompl_pushr_add_test(assign_cli_test SOURCES assign_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json yaml-cpp LABELS cli)
 add_dependencies(assign_cli_test pushr)
+ompl_pushr_add_test(check_cli_test SOURCES check_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(check_cli_test pushr)

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
@@ -17,6 +18,7 @@
 #include "ompl_pushr/io/ScenarioLoader.h"
 #include "ompl_pushr/pipeline/MonteCarloTrials.h"
 #include "ompl_pushr/pipeline/PushrPlanner.h"
+#include "ompl_pushr/plan/PlanChecker.h"
 #include "ompl_pushr/validity/Collision2D.h"
 #include "support/TestData.h"
 
@@ -31,32 +33,36 @@ namespace
         return ompl_pushr::test::scenarioFile(stem);
     }
 
-    /** Every scenario is loaded and planned once for the whole suite (planning is the expensive part). */
+    /** Every scenario is loaded and planned once, on first use: CTest runs every test in a process of its
+        own, which then plans only the scenario it tests (planning is the expensive part). */
     class PlannedScenarios : public ::testing::TestWithParam<std::string>
     {
     protected:
-        static void SetUpTestSuite()
-        {
-            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-            scenarios_ = std::make_unique<std::map<std::string, Scenario>>();
-            plans_ = std::make_unique<std::map<std::string, Plan>>();
-            const PushrPlanner planner;
-            for (const std::string &stem : kScenarios)
-            {
-                const Scenario scenario = loadScenario(scenarioPath(stem));
-                (*plans_)[stem] = planner.plan(scenario);
-                (*scenarios_)[stem] = scenario;
-            }
-        }
-
         static void TearDownTestSuite()
         {
             scenarios_.reset();
             plans_.reset();
         }
 
-        static const Scenario &scenario() { return scenarios_->at(GetParam()); }
-        static const Plan &plan() { return plans_->at(GetParam()); }
+        static const Scenario &scenario() { return planned().first; }
+        static const Plan &plan() { return planned().second; }
+
+        static std::pair<const Scenario &, const Plan &> planned()
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+            if (!scenarios_)
+            {
+                scenarios_ = std::make_unique<std::map<std::string, Scenario>>();
+                plans_ = std::make_unique<std::map<std::string, Plan>>();
+            }
+            const std::string stem = GetParam();
+            if (scenarios_->count(stem) == 0)
+            {
+                (*scenarios_)[stem] = loadScenario(scenarioPath(stem));
+                (*plans_)[stem] = PushrPlanner().plan(scenarios_->at(stem));
+            }
+            return {scenarios_->at(stem), plans_->at(stem)};
+        }
 
         static std::unique_ptr<std::map<std::string, Scenario>> scenarios_;
         static std::unique_ptr<std::map<std::string, Plan>> plans_;
@@ -81,7 +87,7 @@ TEST_P(PlannedScenarios, PlansEveryBlockAndPassesTheValidator)
     EXPECT_GT(p.makespan, 0.0);
 
     // Independently of the planner's own flag.
-    const PlanValidationReport report = validatePlan(p);
+    const PlanValidationReport report = validatePlan(scenario(), p);
     EXPECT_TRUE(report.valid) << (report.violations.empty() ? "" : report.violations.front());
     EXPECT_EQ(report.violationCount, 0u);
 
@@ -210,7 +216,7 @@ TEST_P(PlannedScenarios, JsonRoundTripKeepsAValidPlan)
         }
     }
     EXPECT_EQ(read.rounds, p.rounds);
-    EXPECT_TRUE(validatePlan(read).valid);
+    EXPECT_TRUE(validatePlan(scenario(), read).valid);
     // The picture names every robot of the scenario.
     const std::string svg = renderPlanSvg(scenario(), p);
     for (const Robot &robot : scenario().robots)
@@ -225,16 +231,16 @@ TEST_P(PlannedScenarios, ValidationCatchesATamperedPlan)
     Plan jumped = p;
     Trajectory &trajectory = jumped.trajectories.front();
     trajectory[trajectory.size() / 2].pose.x += 0.3;
-    EXPECT_FALSE(validatePlan(jumped).valid);
-    // A robot that starts the second segment early: its segment no longer starts where the first ended.
-    Plan early = p;
-    early.segments[1].startTime -= 0.5;
-    early.segments[0].duration -= 0.5;
-    EXPECT_FALSE(validatePlan(early).valid);
+    EXPECT_FALSE(validatePlan(scenario(), jumped).valid);
+    // A robot that starts a second later than the plan says: its trajectory no longer starts at t = 0.
+    Plan late = p;
+    for (TrajectoryPoint &point : late.trajectories.front())
+        point.time += 1.0;
+    EXPECT_FALSE(validatePlan(scenario(), late).valid);
     // A plan that ends before its makespan.
     Plan truncated = p;
     truncated.makespan += 1.0;
-    EXPECT_FALSE(validatePlan(truncated).valid);
+    EXPECT_FALSE(validatePlan(scenario(), truncated).valid);
 }
 
 TEST_P(PlannedScenarios, OneUnperturbedSimulatedTrialSucceeds)
@@ -432,7 +438,7 @@ TEST(PlanJson, FileRoundTripAndErrorsNameTheKey)
     writePlanJson(path, plan);
     const Plan read = readPlanJson(path);
     EXPECT_EQ(read.makespan, plan.makespan);
-    EXPECT_TRUE(validatePlan(read).valid);
+    EXPECT_TRUE(validatePlan(scenario, read).valid);
     std::remove(path.c_str());
 
     nlohmann::json broken = toJson(plan);

@@ -1,10 +1,15 @@
-// PlanValidator: hand-made plans whose verdict is known, one per kind of defect.
+// PlanValidator: hand-made plans whose verdict is known, one per kind of defect, and proofs that the
+// continuous check lets no contact hide between samples.
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
 
+#include "ompl_pushr/plan/Plan.h"
 #include "ompl_pushr/plan/PlanValidator.h"
+#include "ompl_pushr/validity/Collision2D.h"
 
 using namespace ompl_pushr;
 
@@ -126,22 +131,37 @@ TEST_F(PlanValidatorTest, StraightsArcsAndWaitsOfTwoRobotsPass)
     const Trajectory first =
         PlanBuilder({0.0, 0.0, 0.0}).drive(0.0, 1.0).drive(1.0, 1.0).drive(-0.5, 0.8).wait(2).drive(0.0, -0.5).build();
     const Trajectory second = PlanBuilder({0.0, 5.0, M_PI / 2.0}).drive(0.3, 0.9).wait().drive(-0.2, -1.0).build();
-    const PlanValidationReport report = validate(makeProblem(2), {first, second});
+    PlanValidatorOptions farSighted;
+    farSighted.clearanceHorizon = 10.0;
+    const PlanValidationReport report = validate(makeProblem(2), {first, second}, farSighted);
     EXPECT_TRUE(report.valid) << joined(report);
     EXPECT_EQ(report.violationCount, 0u);
-    // The robots start 5 m apart and only drift closer.
+    // The robots start 5 m apart and only drift closer; their footprints stay more than a metre apart.
     EXPECT_LT(report.minRobotDistance, 5.0);
-    EXPECT_GT(report.minRobotDistance, 2.0);
+    EXPECT_GT(report.minRobotDistance, 1.0);
+    // Beyond the default horizon of 1 m nobody is measured.
+    EXPECT_EQ(validate(makeProblem(2), {first, second}).minRobotDistance, std::numeric_limits<double>::infinity());
 }
 
-TEST_F(PlanValidatorTest, MinimumDistanceIsTheClosestReferencePointApproach)
+TEST_F(PlanValidatorTest, MinimumDistanceIsTheClosestFootprintApproach)
 {
-    // Two parallel robots 2 m apart, one overtaking nothing: the distance never changes.
+    // Two parallel robots 1.5 m apart: their 0.35 m wide footprints are 1.15 m apart all the way.
     const Trajectory first = PlanBuilder({0.0, 0.0, 0.0}).drive(0.0, 1.0).drive(0.0, 1.0).build();
-    const Trajectory second = PlanBuilder({0.0, 2.0, 0.0}).drive(0.0, 1.0).drive(0.0, 1.0).build();
-    const PlanValidationReport report = validate(makeProblem(2), {first, second});
+    const Trajectory second = PlanBuilder({0.0, 1.5, 0.0}).drive(0.0, 1.0).drive(0.0, 1.0).build();
+    PlanValidatorOptions options;
+    options.clearanceHorizon = 2.0;
+    const PlanValidationReport report = validate(makeProblem(2), {first, second}, options);
     EXPECT_TRUE(report.valid) << joined(report);
-    EXPECT_NEAR(report.minRobotDistance, 2.0, 1e-9);
+    EXPECT_NEAR(report.minRobotDistance, 1.15, 1e-6);
+
+    // Two robots whose footprints pass each other's corner 3 cm apart at the closest, mid-step: measured to
+    // within the clearance resolution, although neither step end is that close.
+    const Trajectory across = PlanBuilder({0.0, -1.0, M_PI / 2.0}).drive(0.0, 1.0).drive(0.0, 1.0).build();
+    const Trajectory still = PlanBuilder({0.175 + 0.03 + 0.1, 0.0, 0.0}).wait(2).build();
+    const PlanValidationReport passing = validate(makeProblem(2), {across, still});
+    EXPECT_TRUE(passing.valid) << joined(passing);
+    EXPECT_GE(passing.minRobotDistance, 0.03 - 1e-6);
+    EXPECT_LE(passing.minRobotDistance, 0.03 + PlanValidatorOptions().clearanceResolution);
 }
 
 TEST_F(PlanValidatorTest, ArcTurningMoreThanHalfACircleInOneStepIsReconstructed)
@@ -231,13 +251,109 @@ TEST_F(PlanValidatorTest, OverlapBetweenStepsOnlyIsCaughtAtTheFinerResolution)
     EXPECT_EQ(report.violationCount, 1u) << joined(report);
     EXPECT_NE(joined(report).find("robots 0 and 1"), std::string::npos) << joined(report);
     EXPECT_NEAR(report.minRobotDistance, 0.0, 1e-9);
+    // The fronts (0.4 m ahead of the axles, 1 m apart) meet after 0.1 s of closing at 2 m/s.
+    ASSERT_EQ(report.details.size(), 1u);
+    EXPECT_NEAR(report.details.front().time, 0.1, 1e-3);
+    EXPECT_EQ(report.details.front().robot, 0);
+    EXPECT_EQ(report.details.front().otherRobot, 1);
+}
 
-    // Checking only at the trajectory points misses it, which is why the validator samples between.
-    PlanValidatorOptions pointsOnly;
-    pointsOnly.timeResolution = kStep;
-    const PlanValidationReport coarse = validate(makeProblem(2), {first, second}, pointsOnly);
-    EXPECT_TRUE(coarse.valid) << joined(coarse);
-    EXPECT_NEAR(coarse.minRobotDistance, 1.0, 1e-9);
+TEST_F(PlanValidatorTest, CornerClipOfThirtyMillisecondsBetweenSamplesIsCaught)
+{
+    // Robot 0 drives -x and robot 1 +y, both at 0.8 m/s: robot 1's back-right footprint corner clips robot
+    // 0's front-right corner by at most 1.2 x 1.2 cm, from t = 0.510 s to t = 0.540 s, strictly between the
+    // 0.05 s samples of a sampling validator (0.50 and 0.55) and far from both step ends.
+    const Trajectory first = PlanBuilder({0.983, 0.0, M_PI}).drive(0.0, 0.8).build();
+    const Trajectory second = PlanBuilder({0.0, -0.157, M_PI / 2.0}).drive(0.0, 0.8).build();
+    for (const double time : {0.0, 0.5, 0.55, 1.0})
+        EXPECT_FALSE(footprintsOverlap(Footprint::mushrCar(), poseAtTime(first, time), Footprint::mushrCar(),
+                                       poseAtTime(second, time)))
+            << "t = " << time;
+    EXPECT_TRUE(footprintsOverlap(Footprint::mushrCar(), poseAtTime(first, 0.525), Footprint::mushrCar(),
+                                  poseAtTime(second, 0.525)));
+    const PlanValidationReport report = validate(makeProblem(2), {first, second});
+    EXPECT_EQ(report.count(PlanViolationKind::RobotOverlap), 1u) << joined(report);
+    EXPECT_EQ(report.violationCount, 1u) << joined(report);
+    ASSERT_EQ(report.details.size(), 1u);
+    EXPECT_GE(report.details.front().time, 0.509);
+    EXPECT_LE(report.details.front().time, 0.512);
+
+    // Started 2.97 cm further away, robot 0 lets the corners pass 4.0 mm apart at the closest: valid, and
+    // the distance is measured.
+    const Trajectory shifted = PlanBuilder({1.0127, 0.0, M_PI}).drive(0.0, 0.8).build();
+    const PlanValidationReport clear = validate(makeProblem(2), {shifted, second});
+    EXPECT_TRUE(clear.valid) << joined(clear);
+    EXPECT_GE(clear.minRobotDistance, 0.00403 - 1e-4);
+    EXPECT_LE(clear.minRobotDistance, 0.00403 + PlanValidatorOptions().clearanceResolution);
+}
+
+TEST_F(PlanValidatorTest, NoOverlapHidesBetweenQueriesOnRandomArcs)
+{
+    // Random pairs of one-step arcs, judged by dense sampling with the planners' own 2-D geometry (an
+    // independent engine): every pair that overlaps at some sample is reported, and every reported pair
+    // comes within the contact tolerance at some instant.
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    int overlapping = 0;
+    for (int trial = 0; trial < 120; ++trial)
+    {
+        const Pose2 startA{unit(random), unit(random), M_PI * unit(random)};
+        const Pose2 startB{unit(random) + 0.8, unit(random), M_PI * unit(random)};
+        const Trajectory a = PlanBuilder(startA).drive(unit(random), 0.9 + 0.1 * unit(random)).build();
+        const Trajectory b = PlanBuilder(startB).drive(unit(random), -0.9 - 0.1 * unit(random)).build();
+        double closest = std::numeric_limits<double>::infinity();
+        for (int k = 0; k <= 5000; ++k)
+        {
+            const double time = k / 5000.0;
+            closest = std::min(closest, footprintDistance(Footprint::mushrCar(), poseAtTime(a, time),
+                                                          Footprint::mushrCar(), poseAtTime(b, time)));
+        }
+        const PlanValidationReport report = validate(makeProblem(2), {a, b});
+        const bool reported = report.count(PlanViolationKind::RobotOverlap) > 0;
+        if (closest <= 0.0)
+        {
+            ++overlapping;
+            EXPECT_TRUE(reported) << "trial " << trial << ": overlap missed";
+        }
+        if (reported)
+            EXPECT_LE(closest, PlanValidatorOptions().contactTolerance + 5e-4) << "trial " << trial;
+        else
+            EXPECT_NEAR(std::min(report.minRobotDistance, 1.0), std::min(closest, 1.0),
+                        PlanValidatorOptions().clearanceResolution + 1e-4)
+                << "trial " << trial;
+    }
+    EXPECT_GT(overlapping, 15);  // the trials do exercise contacts
+}
+
+TEST_F(PlanValidatorTest, LongContactAcrossBroadphaseWindowsIsOneViolation)
+{
+    // Two robots driving side by side, overlapping by 5 cm for 6 s, with 0.5 s broadphase windows.
+    PlanBuilder left({0.0, 0.0, 0.0});
+    PlanBuilder right({0.0, 0.30, 0.0});
+    for (int i = 0; i < 6; ++i)
+    {
+        left.drive(0.0, 1.0);
+        right.drive(0.0, 1.0);
+    }
+    PlanValidatorOptions options;
+    options.broadphaseWindow = 0.5;
+    const PlanValidationReport report = validate(makeProblem(2), {left.build(), right.build()}, options);
+    EXPECT_EQ(report.count(PlanViolationKind::RobotOverlap), 1u) << joined(report);
+    EXPECT_EQ(report.violationCount, 1u) << joined(report);
+}
+
+TEST_F(PlanValidatorTest, ViolationsComeInTimeOrder)
+{
+    // A too tight turn at t = 2 and a teleport at t = 0 of another robot: the teleport is reported first.
+    const Trajectory tight = PlanBuilder({0.0, 0.0, 0.0}).drive(0.0, 1.0).drive(0.0, 1.0).drive(1.0 / 0.8, 1.0).build();
+    const Trajectory fast = PlanBuilder({0.0, 5.0, 0.0}).drive(0.0, 3.0).wait(2).build();
+    const PlanValidationReport report = validate(makeProblem(2), {tight, fast});
+    ASSERT_EQ(report.details.size(), 2u) << joined(report);
+    EXPECT_EQ(report.details[0].kind, PlanViolationKind::TooFast);
+    EXPECT_EQ(report.details[0].robot, 1);
+    EXPECT_EQ(report.details[1].kind, PlanViolationKind::TooTightTurn);
+    EXPECT_NEAR(report.details[1].time, 2.0, 1e-9);
+    EXPECT_EQ(report.violations[0], report.details[0].describe());
 }
 
 TEST_F(PlanValidatorTest, RobotThatHasArrivedKeepsOccupyingItsGoal)
@@ -268,12 +384,16 @@ TEST_F(PlanValidatorTest, ObstacleTouchedOnlyMidArcIsCaught)
     const PlanValidationReport report = validate(problem, {plan});
     EXPECT_EQ(report.count(PlanViolationKind::ObstacleCollision), 1u) << joined(report);
     EXPECT_EQ(report.violationCount, 1u) << joined(report);
-    EXPECT_NE(joined(report).find("mid-step 0"), std::string::npos) << joined(report);
     EXPECT_NE(joined(report).find("circle obstacle 0"), std::string::npos) << joined(report);
-
-    PlanValidatorOptions pointsOnly;
-    pointsOnly.timeResolution = kStep;
-    EXPECT_TRUE(validate(problem, {plan}, pointsOnly).valid);
+    // Reported when it begins, which dense sampling with the planners' 2-D geometry confirms.
+    ASSERT_EQ(report.details.size(), 1u);
+    double firstContact = 1.0;
+    for (int k = 10000; k >= 0; --k)
+        if (footprintCollides(Footprint::mushrCar(), poseAtTime(plan, k / 10000.0), problem.environment))
+            firstContact = k / 10000.0;
+    EXPECT_GT(firstContact, 0.0);
+    EXPECT_LT(firstContact, 1.0);
+    EXPECT_NEAR(report.details.front().time, firstContact, 2e-4);
 }
 
 TEST_F(PlanValidatorTest, BoxObstacleIsAnOrientedBox)
@@ -296,7 +416,8 @@ TEST_F(PlanValidatorTest, LeavingTheWorkspaceFollowsTheBoundsPolicy)
     const Trajectory plan = PlanBuilder({8.7, 0.0, 0.0}).drive(0.0, 1.0).build();
     const PlanValidationReport footprintPolicy = validate(problem, {plan});
     EXPECT_EQ(footprintPolicy.count(PlanViolationKind::OutOfBounds), 1u) << joined(footprintPolicy);
-    EXPECT_NE(joined(footprintPolicy).find("t = 0.950"), std::string::npos) << joined(footprintPolicy);
+    // The front reaches the edge after 0.9 s, found exactly.
+    EXPECT_NE(joined(footprintPolicy).find("t = 0.900"), std::string::npos) << joined(footprintPolicy);
 
     problem.environment.boundsMargin = 0.15;
     EXPECT_TRUE(validate(problem, {plan}).valid);

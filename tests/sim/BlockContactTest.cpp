@@ -12,22 +12,6 @@ using namespace ompl_pushr;
 
 namespace
 {
-    /** The block's pose in the car's frame: what stays constant while it rides on the bumper. */
-    Pose2 relativePose(const Pose2 &car, const Pose2 &block)
-    {
-        const double c = std::cos(car.yaw), s = std::sin(car.yaw);
-        const double dx = block.x - car.x, dy = block.y - car.y;
-        return {c * dx + s * dy, -s * dx + c * dy, normalizeAngle(block.yaw - car.yaw)};
-    }
-
-    /** Where a block rigidly attached to the car would be. */
-    Pose2 attached(const Pose2 &car, const Pose2 &relative)
-    {
-        const double c = std::cos(car.yaw), s = std::sin(car.yaw);
-        return {car.x + c * relative.x - s * relative.y, car.y + s * relative.x + c * relative.y,
-                normalizeAngle(car.yaw + relative.yaw)};
-    }
-
     /** One car with a block touching the middle of its bumper, driven at constant speed and steering. */
     struct PushRun
     {
@@ -118,7 +102,7 @@ TEST_F(BlockContactTest, ABlockPushedBeyondItsStableLimitIsLost)
 {
     // The free profile's tightest turn while "pushing": the block slides off the bumper and is left behind.
     const PushRun lost = pushWithConstantSteering(0.38, 5.0);
-    const Pose2 rigid = attached(lost.finalCar, lost.startRelative);
+    const Pose2 rigid = composePoses(lost.finalCar, lost.startRelative);
     EXPECT_GT(std::hypot(lost.finalBlock.x - rigid.x, lost.finalBlock.y - rigid.y), 0.3);
     // It is no longer on the bumper, and it never went through the car.
     EXPECT_GT(std::hypot(lost.finalRelative.x - lost.startRelative.x, lost.finalRelative.y - lost.startRelative.y),

@@ -7,6 +7,7 @@ add_executable(pushr
     AssignCommand.cpp
     PipelineSupport.cpp
     PlanCommand.cpp
+    CheckCommand.cpp
     SimulateCommand.cpp
     RunCommand.cpp)
 target_link_libraries(pushr PRIVATE ompl_pushr_io Boost::program_options)

@@ -14,6 +14,7 @@ namespace ompl_pushr::cli
         kExitUsage = 2,          ///< wrong command line
         kExitNotSolved = 3,      ///< planning ended in timeout or infeasibility
         kExitInternalError = 4,  ///< a bug: please report
+        kExitInvalidPlan = 5,    ///< pushr check: the plan violates the scenario
     };
 
     /** \brief A subcommand: receives its arguments without the program and command names. */
@@ -36,6 +37,7 @@ namespace ompl_pushr::cli
     int runPlan(const std::vector<std::string> &arguments);
     int runSimulate(const std::vector<std::string> &arguments);
     int runRun(const std::vector<std::string> &arguments);
+    int runCheck(const std::vector<std::string> &arguments);
 }  // namespace ompl_pushr::cli
 
 #endif

@@ -18,6 +18,7 @@ namespace ompl_pushr::cli
             {"clcbs", "plan a CL-CBS benchmark instance and write the original's solution schema", runClcbs},
             {"assign", "ECBS-TA task assignment of a scenario or an ECBS-TA instance", runAssign},
             {"plan", "plan PuSHR on a scenario (assignment + CL-CBS), validate, write JSON/SVG", runPlan},
+            {"check", "check a plan file against its scenario, independently of the planner", runCheck},
             {"simulate", "plan, then run Monte-Carlo trials in the pushing simulator", runSimulate},
             {"run", "PuSHR end to end on a scenario (default: bundled S4.a); what `pushr` does", runRun},
         };
@@ -30,8 +31,9 @@ namespace ompl_pushr::cli
         {
             out << "usage: pushr <command> [options]   (pushr <command> --help for its options)\n\ncommands:\n";
             for (const auto &command : commands())
-                out << "  " << command.name << std::string(12 - std::min<std::size_t>(11, std::strlen(command.name)), ' ')
-                    << command.summary << "\n";
+                out << "  " << command.name
+                    << std::string(12 - std::min<std::size_t>(11, std::strlen(command.name)), ' ') << command.summary
+                    << "\n";
         }
     }  // namespace
 }  // namespace ompl_pushr::cli

@@ -13,6 +13,7 @@
 
 #include "ompl_pushr/assignment/ScenarioAssignment.h"
 #include "ompl_pushr/multirobot/CLCBSSearch.h"
+#include "ompl_pushr/plan/PlanChecker.h"
 
 namespace ompl_pushr
 {
@@ -666,7 +667,7 @@ namespace ompl_pushr
             trajectory.back().direction = Direction::Stopped;
             trajectory.back().phase = Phase::Wait;
         }
-        const PlanValidationReport report = validatePlan(plan, p.validation);
+        const PlanValidationReport report = validatePlan(scenario, plan, p.validation);
         plan.valid = report.valid;
         plan.violations = report.violations;
         plan.minRobotDistance = report.minRobotDistance;

@@ -3,8 +3,18 @@ ompl_pushr_add_library(plan
     SOURCES
         Trajectory.cpp
         MultiRobotProblem.cpp
+        PlanViolation.cpp
         PlanValidator.cpp
+        PlanChecker.cpp
         Plan.cpp
+        detail/ViolationLog.cpp
+        detail/MotionModel.cpp
+        detail/TrajectoryKinematics.cpp
+        detail/BlockTracker.cpp
+        detail/ContinuousPairCheck.cpp
+        detail/Broadphase.cpp
+        detail/ContinuousCheck.cpp
     DEPENDS
         ompl_pushr::validity
         fcl)
+target_include_directories(ompl_pushr_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "ompl_pushr/state_spaces/CarKinematics.h"
 
@@ -12,18 +11,6 @@ namespace ompl_pushr
     {
         // Segment boundaries are sums of step durations; a microsecond absorbs their rounding.
         constexpr double kTimeSlack = 1e-6;
-
-        std::string segmentLabel(const PlanSegment &segment)
-        {
-            return "round " + std::to_string(segment.round + 1) + " " + toString(segment.kind);
-        }
-
-        std::string formatSeconds(double seconds)
-        {
-            char buffer[32];
-            std::snprintf(buffer, sizeof buffer, "%.3f s", seconds);
-            return buffer;
-        }
 
         /** The pose a fraction \e fraction of the way along the single car motion from a to b (a blend
             when the two poses are no car motion in the point's gear, which the plan checker reports). */
@@ -79,57 +66,6 @@ namespace ompl_pushr
             result.push_back(std::move(local));
         }
         return result;
-    }
-
-    PlanValidationReport validatePlan(const Plan &plan, const PlanValidatorOptions &options)
-    {
-        PlanValidationReport merged;
-        merged.valid = true;
-        auto addViolation = [&](const std::string &text)
-        {
-            merged.valid = false;
-            ++merged.violationCount;
-            merged.countByKind[static_cast<std::size_t>(PlanViolationKind::MalformedPlan)]++;
-            if (merged.violations.size() < options.maxReportedViolations)
-                merged.violations.push_back(text);
-        };
-
-        if (plan.segments.empty())
-            addViolation("the plan has no segments");
-        double expectedStart = 0.0;
-        for (std::size_t k = 0; k < plan.segments.size(); ++k)
-        {
-            const PlanSegment &segment = plan.segments[k];
-            const std::string label = segmentLabel(segment);
-            if (std::fabs(segment.startTime - expectedStart) > kTimeSlack)
-                addViolation(label + ": starts at " + formatSeconds(segment.startTime) +
-                             " instead of when the previous segment ends (" + formatSeconds(expectedStart) + ")");
-            expectedStart = segment.endTime();
-            if (segment.problem.robotCount() != plan.trajectories.size())
-            {
-                addViolation(label + ": its problem has " + std::to_string(segment.problem.robotCount()) +
-                             " robots, the plan " + std::to_string(plan.trajectories.size()));
-                continue;
-            }
-
-            const PlanValidationReport report = validatePlan(segment.problem, plan.segmentTrajectories(k), options);
-            merged.minRobotDistance = std::min(merged.minRobotDistance, report.minRobotDistance);
-            for (std::size_t kind = 0; kind < kPlanViolationKindCount; ++kind)
-                merged.countByKind[kind] += report.countByKind[kind];
-            merged.violationCount += report.violationCount;
-            if (!report.valid)
-                merged.valid = false;
-            for (const std::string &violation : report.violations)
-                if (merged.violations.size() < options.maxReportedViolations)
-                    merged.violations.push_back(label + ": " + violation);
-        }
-        if (!plan.segments.empty() && std::fabs(expectedStart - plan.makespan) > kTimeSlack)
-            addViolation("the segments end at " + formatSeconds(expectedStart) + ", the makespan is " +
-                         formatSeconds(plan.makespan));
-        for (std::size_t i = 0; i < plan.trajectories.size(); ++i)
-            if (!plan.trajectories[i].empty() && plan.trajectories[i].back().time < plan.makespan - kTimeSlack)
-                addViolation("robot " + std::to_string(i) + ": its trajectory ends before the makespan");
-        return merged;
     }
 
     Pose2 poseAtTime(const Trajectory &trajectory, double time)

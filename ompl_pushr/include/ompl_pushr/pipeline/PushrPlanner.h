@@ -33,8 +33,9 @@ namespace ompl_pushr
         Blocks that are not carried are box obstacles for everyone in every segment. A segment starts
         for every robot only when the previous segment's makespan is over, so what is executed is
         exactly what was verified; the original let each robot start its next segment on its own
-        (docs/original-pushr.md §7). Every segment is re-checked by validatePlan(); a straight segment the
-        validator rejects is planned with CL-CBS instead.
+        (docs/original-pushr.md §7). Every straight segment is re-checked by validatePlan() of its problem
+        (a straight segment the validator rejects is planned with CL-CBS instead), and the whole plan by
+        checkPlan() against the scenario (Plan::valid).
 
         @par External documentation
         E. Talia, N. Thareja, C. Mavrogiannis, M. Schmittle, S. S. Srinivasa, PuSHR: A Multirobot

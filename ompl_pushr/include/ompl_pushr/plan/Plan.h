@@ -80,11 +80,11 @@ namespace ompl_pushr
         double planningTime{0.0};    ///< s of wall-clock planning (assignment included)
         double assignmentTime{0.0};  ///< s of it spent on the task assignment
 
-        /** \brief Whether every segment passed the plan validator (filled by the planner). */
+        /** \brief Whether the plan passed checkPlan() against its scenario (filled by the planner). */
         bool valid{false};
-        /** \brief The first validator findings, prefixed with their segment. */
+        /** \brief The first findings of checkPlan(), in time order. */
         std::vector<std::string> violations;
-        /** \brief Least distance between two robots' reference points over the plan (validator). */
+        /** \brief Least distance between two robots' bodies over the plan (PlanValidationReport). */
         double minRobotDistance{std::numeric_limits<double>::infinity()};
 
         bool solved() const { return status == PlanningStatus::Solved; }
@@ -94,12 +94,6 @@ namespace ompl_pushr
             validatePlan() needs together with segments[index].problem. */
         std::vector<Trajectory> segmentTrajectories(std::size_t index) const;
     };
-
-    /** \brief Re-checks a whole plan: each segment's trajectories against its problem with the plan
-        validator, plus that the segments tile [0, makespan] without gaps and that every robot's
-        trajectory is continuous across segment boundaries. Violations are prefixed with the segment
-        ("round 1 push: robot 2, t = 3.50 s: ..."); minRobotDistance is the least over all segments. */
-    PlanValidationReport validatePlan(const Plan &plan, const PlanValidatorOptions &options = {});
 
     /** \brief The trajectory's pose at time \e time: interpolated along the arc (or straight) joining the
         two surrounding points, held at the ends. */

@@ -53,6 +53,26 @@ namespace ompl_pushr
     {
         return {pose.x + distance * std::cos(pose.yaw), pose.y + distance * std::sin(pose.yaw), pose.yaw};
     }
+
+    /** \brief The pose \e local, given in the frame of \e frame, in the frame \e frame is given in (a rigid
+        attachment: where a block held at \e local relative to a car at \e frame is). */
+    inline Pose2 composePoses(const Pose2 &frame, const Pose2 &local)
+    {
+        const double c = std::cos(frame.yaw);
+        const double s = std::sin(frame.yaw);
+        return {frame.x + c * local.x - s * local.y, frame.y + s * local.x + c * local.y,
+                normalizeAngle(frame.yaw + local.yaw)};
+    }
+
+    /** \brief \e pose expressed in the frame of \e frame: the inverse of composePoses(). */
+    inline Pose2 relativePose(const Pose2 &frame, const Pose2 &pose)
+    {
+        const double c = std::cos(frame.yaw);
+        const double s = std::sin(frame.yaw);
+        const double dx = pose.x - frame.x;
+        const double dy = pose.y - frame.y;
+        return {c * dx + s * dy, -s * dx + c * dy, angleDifference(pose.yaw, frame.yaw)};
+    }
 }  // namespace ompl_pushr
 
 #endif
