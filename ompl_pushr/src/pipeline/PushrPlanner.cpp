@@ -15,6 +15,7 @@
 #include "ompl_pushr/multirobot/CLCBSSearch.h"
 #include "ompl_pushr/pipeline/PendingBlocks.h"
 #include "ompl_pushr/plan/TimeLimit.h"
+#include "ompl_pushr/plan/PlanChecker.h"
 
 namespace ompl_pushr
 {
@@ -672,7 +673,7 @@ namespace ompl_pushr
             trajectory.back().direction = Direction::Stopped;
             trajectory.back().phase = Phase::Wait;
         }
-        const PlanValidationReport report = validatePlan(plan, p.validation);
+        const PlanValidationReport report = validatePlan(scenario, plan, p.validation);
         plan.valid = report.valid;
         plan.violations = report.violations;
         plan.minRobotDistance = report.minRobotDistance;
