@@ -12,11 +12,14 @@ namespace po = boost::program_options;
 
 int main(int argc, char **argv)
 {
-    po::options_description options("usage: clcbs_empty_instance --agents N [--size S] [--seed K] -o FILE");
+    po::options_description options(
+        "usage: clcbs_empty_instance --agents N [--size S] [--seed K] [--goal-radius R] -o FILE");
     options.add_options()("help,h", "show this help")("agents", po::value<unsigned>()->required(), "number of cars")(
         "size", po::value<unsigned>()->default_value(500), "side of the square map, metres")(
         "seed", po::value<unsigned>()->default_value(1), "random seed")(
-        "output,o", po::value<std::string>()->required(), "instance file to write");
+        "goal-radius", po::value<double>()->default_value(0.0),
+        "goals within this many metres of the starts (0: anywhere)")("output,o", po::value<std::string>()->required(),
+                                                                     "instance file to write");
     try
     {
         po::variables_map values;
@@ -27,9 +30,9 @@ int main(int argc, char **argv)
             return 0;
         }
         po::notify(values);
-        ompl_pushr::benchmark::writeEmptyClcbsInstance(values["output"].as<std::string>(),
-                                                       values["agents"].as<unsigned>(), values["size"].as<unsigned>(),
-                                                       values["seed"].as<unsigned>());
+        ompl_pushr::benchmark::writeEmptyClcbsInstance(
+            values["output"].as<std::string>(), values["agents"].as<unsigned>(), values["size"].as<unsigned>(),
+            values["seed"].as<unsigned>(), values["goal-radius"].as<double>());
         return 0;
     }
     catch (const po::error &e)

@@ -6,12 +6,14 @@
 // times `pushr clcbs` end to end on the same instance (search, re-check, output and tear-down).
 //   build/bin/plan_check                              # 10, 100 and 1000 cars
 //   build/bin/plan_check --agents 1000 --repeat 5
+//   build/bin/plan_check --tiled --goal-radius 20   # 10-car tiles solved apart, re-checked as one plan
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -39,6 +41,8 @@ namespace
         std::vector<unsigned> agents{10, 100, 1000};
         unsigned size{500};
         unsigned seed{1};
+        double goalRadius{0.0};
+        bool tiled{false};
         double timeLimit{120.0};
         unsigned repeat{3};
         std::string pushr;
@@ -94,14 +98,59 @@ namespace
         return report.valid ? 0 : 5;
     }
 
+    /** The map as a grid of independent tiles of ten cars each, every tile solved on its own and shifted
+        into place: one instance and one solution of all the cars, for when the joint search is too slow. */
+    ompl_pushr::MultiRobotSolution tiledSolution(const Settings &settings, unsigned agents, const std::string &path,
+                                                 ompl_pushr::ClcbsInstance &whole)
+    {
+        const auto perSide = static_cast<unsigned>(std::ceil(std::sqrt(std::ceil(agents / 10.0))));
+        const double tile = static_cast<double>(settings.size) / perSide;
+        const double gap = 3.0;
+        whole = ompl_pushr::readClcbsInstance(path);  // for the map; its cars are replaced
+        whole.problem.robots.clear();
+        whole.problem.starts.clear();
+        whole.problem.goals.clear();
+        ompl_pushr::MultiRobotSolution solution;
+        solution.status = ompl_pushr::PlanningStatus::Solved;
+        for (unsigned k = 0; k * 10 < agents; ++k)
+        {
+            const std::string tilePath = path + ".tile";
+            ompl_pushr::benchmark::writeEmptyClcbsInstance(tilePath, std::min(10u, agents - 10 * k),
+                                                           static_cast<unsigned>(tile - 2.0 * gap), settings.seed + k,
+                                                           settings.goalRadius);
+            const ompl_pushr::ClcbsInstance part = ompl_pushr::readClcbsInstance(tilePath);
+            ompl_pushr::MultiRobotSolution partSolution =
+                ompl_pushr::CLCBSSearch(part.problem, part.parameters).solve(settings.timeLimit);
+            if (!partSolution.solved())
+                return partSolution;
+            const double dx = (k % perSide) * tile + gap, dy = (k / perSide) * tile + gap;
+            for (std::size_t i = 0; i < part.problem.robotCount(); ++i)
+            {
+                whole.problem.robots.push_back(part.problem.robots[i]);
+                whole.problem.starts.push_back(
+                    {part.problem.starts[i].x + dx, part.problem.starts[i].y + dy, part.problem.starts[i].yaw});
+                whole.problem.goals.push_back(
+                    {part.problem.goals[i].x + dx, part.problem.goals[i].y + dy, part.problem.goals[i].yaw});
+                for (ompl_pushr::TrajectoryPoint &point : partSolution.trajectories[i])
+                {
+                    point.pose.x += dx;
+                    point.pose.y += dy;
+                }
+                solution.trajectories.push_back(std::move(partSolution.trajectories[i]));
+            }
+        }
+        return solution;
+    }
+
     /** One car count, in its own process: instance, search, re-check. */
     int measure(const Settings &settings, unsigned agents, const std::string &path)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-        const ompl_pushr::ClcbsInstance instance = ompl_pushr::readClcbsInstance(path);
+        ompl_pushr::ClcbsInstance instance = ompl_pushr::readClcbsInstance(path);
         const Clock::time_point started = Clock::now();
         const ompl_pushr::MultiRobotSolution solution =
-            ompl_pushr::CLCBSSearch(instance.problem, instance.parameters).solve(settings.timeLimit);
+            settings.tiled ? tiledSolution(settings, agents, path, instance)
+                           : ompl_pushr::CLCBSSearch(instance.problem, instance.parameters).solve(settings.timeLimit);
         const double search = seconds(started);
         std::printf("%7u %10.3f %10s", agents, search, ompl_pushr::toString(solution.status));
         if (!solution.solved())
@@ -131,11 +180,15 @@ namespace
         std::string agents;
         po::options_description options(
             "usage: plan_check [--agents 10,100,1000] [--size 500] [--seed 1] "
-            "[--time-limit 120] [--repeat 3] [--pushr PATH]");
+            "[--goal-radius R] [--time-limit 120] [--repeat 3] [--pushr PATH]");
         options.add_options()("help,h", "show this help")("agents", po::value<std::string>(&agents),
                                                           "comma-separated car counts")(
             "size", po::value<unsigned>(&settings.size)->default_value(500), "side of the map, metres")(
             "seed", po::value<unsigned>(&settings.seed)->default_value(1), "instance seed")(
+            "goal-radius", po::value<double>(&settings.goalRadius)->default_value(0.0),
+            "goals within this many metres of the starts (0: anywhere)")(
+            "tiled", po::bool_switch(&settings.tiled),
+            "solve the map as independent 10-car tiles (3 m apart) and re-check their union as one plan")(
             "time-limit", po::value<double>(&settings.timeLimit)->default_value(120.0), "search seconds")(
             "repeat", po::value<unsigned>(&settings.repeat)->default_value(3), "re-checks per instance")(
             "pushr", po::value<std::string>(&settings.pushr)->default_value(OMPL_PUSHR_PUSHR_EXECUTABLE),
@@ -184,11 +237,14 @@ int main(int argc, char **argv)
     for (const unsigned agents : settings.agents)
     {
         const std::string path = (folder / ("empty_" + std::to_string(agents) + ".yaml")).string();
-        ompl_pushr::benchmark::writeEmptyClcbsInstance(path, agents, settings.size, settings.seed);
+        ompl_pushr::benchmark::writeEmptyClcbsInstance(path, agents, settings.size, settings.seed, settings.goalRadius);
         const auto [code, peak] = inChild([&] { return measure(settings, agents, path); });
         std::printf(" %12ld", peak);
         worst = std::max(worst, code);
-        endToEnd(settings, path);
+        if (settings.tiled)
+            std::printf("\n");
+        else
+            endToEnd(settings, path);
     }
     std::filesystem::remove_all(folder);
     return worst;
