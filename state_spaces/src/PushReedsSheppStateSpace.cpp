@@ -8,6 +8,8 @@
 
 #include <ompl/util/Exception.h>
 
+#include "ompl_pushr/state_spaces/DubinsCurve.h"
+
 namespace ob = ompl::base;
 
 namespace ompl_pushr
@@ -16,52 +18,45 @@ namespace ompl_pushr
     {
         using RSSpace = ob::ReedsSheppStateSpace;
 
-        RSSpace::ReedsSheppPathSegmentType toReedsSheppLetter(ob::DubinsStateSpace::DubinsPathSegmentType letter)
+        RSSpace::ReedsSheppPathSegmentType toReedsSheppLetter(CurveSegment::Kind letter)
         {
             switch (letter)
             {
-                case ob::DubinsStateSpace::DUBINS_LEFT:
+                case CurveSegment::Kind::Left:
                     return RSSpace::RS_LEFT;
-                case ob::DubinsStateSpace::DUBINS_STRAIGHT:
+                case CurveSegment::Kind::Straight:
                     return RSSpace::RS_STRAIGHT;
-                case ob::DubinsStateSpace::DUBINS_RIGHT:
+                case CurveSegment::Kind::Right:
                     return RSSpace::RS_RIGHT;
             }
             return RSSpace::RS_NOP;
         }
 
-        /** The row of OMPL's Reeds-Shepp word table that spells the same three letters as a Dubins word
-            (all six Dubins words are there: LRL, RLR, LSR, RSL, LSL, RSR). */
-        const RSSpace::ReedsSheppPathSegmentType *findReedsSheppWord(
-            const ob::DubinsStateSpace::DubinsPathSegmentType *dubinsWord)
+        /** The row of OMPL's Reeds-Shepp word table that spells the same three letters as a Dubins word (all
+            six Dubins words are there: LSL, RSR, RSL, LSR, RLR, LRL), so that OMPL's caching interpolate()
+            of its ReedsSheppMotionValidator carries a Dubins curve too. */
+        const RSSpace::ReedsSheppPathSegmentType *reedsSheppWordFor(DubinsWord word)
         {
-            for (const auto &row : RSSpace::reedsSheppPathType)
-            {
-                bool same = row[3] == RSSpace::RS_NOP && row[4] == RSSpace::RS_NOP;
-                for (int i = 0; same && i < 3; ++i)
-                    same = row[i] == toReedsSheppLetter(dubinsWord[i]);
-                if (same)
-                    return row;
-            }
-            throw ompl::Exception("PushReedsSheppStateSpace", "no Reeds-Shepp word matches a Dubins word");
-        }
-
-        const RSSpace::ReedsSheppPathSegmentType *reedsSheppWordFor(
-            const ob::DubinsStateSpace::DubinsPathSegmentType *dubinsWord)
-        {
-            constexpr std::size_t kWords =
-                sizeof(ob::DubinsStateSpace::dubinsPathType) / sizeof(ob::DubinsStateSpace::dubinsPathType[0]);
             static const auto table = []
             {
-                std::array<const RSSpace::ReedsSheppPathSegmentType *, kWords> words{};
-                for (std::size_t i = 0; i < kWords; ++i)
-                    words[i] = findReedsSheppWord(ob::DubinsStateSpace::dubinsPathType[i]);
+                std::array<const RSSpace::ReedsSheppPathSegmentType *, 6> words{};
+                for (std::size_t w = 0; w < words.size(); ++w)
+                {
+                    const auto letters = lettersOf(static_cast<DubinsWord>(w));
+                    for (const auto &row : RSSpace::reedsSheppPathType)
+                    {
+                        bool same = row[3] == RSSpace::RS_NOP && row[4] == RSSpace::RS_NOP;
+                        for (int i = 0; same && i < 3; ++i)
+                            same = row[i] == toReedsSheppLetter(letters[i]);
+                        if (same)
+                            words[w] = row;
+                    }
+                    if (words[w] == nullptr)
+                        throw ompl::Exception("PushReedsSheppStateSpace", "no Reeds-Shepp word matches a Dubins word");
+                }
                 return words;
             }();
-            for (std::size_t i = 0; i < kWords; ++i)
-                if (dubinsWord == ob::DubinsStateSpace::dubinsPathType[i])
-                    return table[i];
-            return findReedsSheppWord(dubinsWord);
+            return table[static_cast<std::size_t>(word)];
         }
 
         CurveSegment::Kind kindOf(RSSpace::ReedsSheppPathSegmentType letter)
@@ -77,19 +72,6 @@ namespace ompl_pushr
             }
         }
 
-        double curvatureOf(CurveSegment::Kind kind, double radius)
-        {
-            switch (kind)
-            {
-                case CurveSegment::Kind::Left:
-                    return 1.0 / radius;
-                case CurveSegment::Kind::Right:
-                    return -1.0 / radius;
-                default:
-                    return 0.0;
-            }
-        }
-
         void checkSteeringLimit(double limit, const char *name)
         {
             if (!(limit > 0.0 && limit < 0.5 * M_PI))
@@ -97,14 +79,6 @@ namespace ompl_pushr
                                       std::string(name) + " must lie in (0, pi/2) rad, got " + std::to_string(limit));
         }
     }  // namespace
-
-    double curveLength(const std::vector<CurveSegment> &segments)
-    {
-        double length = 0.0;
-        for (const CurveSegment &segment : segments)
-            length += std::fabs(segment.length);
-        return length;
-    }
 
     PushReedsSheppStateSpace::PushReedsSheppStateSpace() : PushReedsSheppStateSpace(Parameters{}) {}
 
@@ -118,8 +92,6 @@ namespace ompl_pushr
         checkSteeringLimit(parameters.pushSteeringLimit, "pushSteeringLimit");
         turningRadius_[indexOf(Mode::Free)] = turningRadius(parameters.wheelbase, parameters.freeSteeringLimit);
         turningRadius_[indexOf(Mode::Pushing)] = turningRadius(parameters.wheelbase, parameters.pushSteeringLimit);
-        for (std::size_t i = 0; i < dubins_.size(); ++i)
-            dubins_[i] = std::make_shared<ob::DubinsStateSpace>(turningRadius_[i], false);
         setName("PushReedsShepp" + getName());
         setMode(mode);
     }
@@ -150,8 +122,8 @@ namespace ompl_pushr
     {
         if (isReverseAllowed())
             return reedsShepp(s1, s2);
-        const ob::DubinsStateSpace::DubinsPath dubins = dubins_[indexOf(mode_)]->dubins(s1, s2);
-        return ReedsSheppPath(reedsSheppWordFor(dubins.type_), dubins.length_[0], dubins.length_[1], dubins.length_[2]);
+        const DubinsCurve curve = shortestDubinsCurve(poseOf(s1), poseOf(s2), rho_);
+        return ReedsSheppPath(reedsSheppWordFor(curve.word), curve.lengths[0], curve.lengths[1], curve.lengths[2]);
     }
 
     std::vector<CurveSegment> PushReedsSheppStateSpace::curveSegments(const ob::State *s1, const ob::State *s2) const
@@ -199,7 +171,7 @@ namespace ompl_pushr
     {
         if (isReverseAllowed())
             return rho_ * reedsShepp(state1, state2).length();
-        return rho_ * dubins_[indexOf(mode_)]->dubins(state1, state2).length();
+        return rho_ * shortestDubinsCurve(poseOf(state1), poseOf(state2), rho_).length();
     }
 
     void PushReedsSheppStateSpace::interpolate(const ob::State *from, const ob::State *to, double t,
@@ -267,9 +239,6 @@ namespace ompl_pushr
     void PushReedsSheppStateSpace::sanityChecks() const
     {
         const double zero = std::numeric_limits<double>::epsilon();
-        // OMPL's Dubins solver decides which words exist with a tolerance of 1e-6 (in units of rho), so
-        // its lengths, and the midpoint triangle check built on them, are only that accurate.
-        const double eps = 1e-5 * std::max(1.0, rho_);
         // Disabled for every mode: STATESPACE_INTERPOLATION checks that interpolating from the midpoint
         // onwards retraces the original curve, but shortest Reeds-Shepp and Dubins curves have ties
         // (e.g. L+R-L+ and R-L+R- of equal length), and the shortest curve from the midpoint may be the
@@ -281,7 +250,7 @@ namespace ompl_pushr
         // isMetricSpace() is false, and OMPL then avoids GNAT).
         if (!isReverseAllowed())
             flags &= ~STATESPACE_DISTANCE_SYMMETRIC;
-        StateSpace::sanityChecks(zero, eps, flags);
+        StateSpace::sanityChecks(zero, getDistanceAccuracy(), flags);
     }
 
     void PushReedsSheppStateSpace::printSettings(std::ostream &out) const

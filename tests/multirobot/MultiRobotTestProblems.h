@@ -5,9 +5,12 @@
 #include <string>
 #include <vector>
 
+#include <ompl/geometric/PathGeometric.h>
 #include <yaml-cpp/yaml.h>
 
 #include "ompl_pushr/multirobot/MultiRobotProblem.h"
+#include "ompl_pushr/multirobot/MultiRobotSetup.h"
+#include "ompl_pushr/multirobot/MultiRobotStateSpace.h"
 #include "ompl_pushr/plan/PlanValidator.h"
 #include "ompl_pushr/validity/Collision2D.h"
 #include "support/TestData.h"
@@ -108,6 +111,40 @@ namespace ompl_pushr::test
                         ++overlaps;
             }
         return overlaps;
+    }
+
+    /** Checks every edge of a joint path by its own dense sampling of each robot's steering curve
+        (space interpolation every 1 cm of the longest robot curve) with footprint tests written here. */
+    inline bool denselyValid(const MultiRobotProblem &problem, const MultiRobotSetup &setup,
+                             const ompl::geometric::PathGeometric &path)
+    {
+        namespace ob = ompl::base;
+        const auto &space = *setup.getStateSpace()->as<MultiRobotStateSpace>();
+        ob::State *probe = setup.getSpaceInformation()->allocState();
+        bool valid = true;
+        for (std::size_t e = 0; valid && e + 1 < path.getStateCount(); ++e)
+        {
+            double longest = 0.0;
+            for (std::size_t i = 0; i < problem.robots.size(); ++i)
+                longest = std::max(longest, space.getSubspace(i)->distance(
+                                                path.getState(e)->as<ob::CompoundState>()->components[i],
+                                                path.getState(e + 1)->as<ob::CompoundState>()->components[i]));
+            const int samples = std::max(1, static_cast<int>(std::ceil(longest / 0.01)));
+            for (int k = 0; valid && k <= samples; ++k)
+            {
+                space.interpolate(path.getState(e), path.getState(e + 1), static_cast<double>(k) / samples, probe);
+                const std::vector<Pose2> poses = space.getPoses(probe);
+                for (std::size_t i = 0; valid && i < poses.size(); ++i)
+                {
+                    valid = !footprintCollides(problem.robots[i].footprint, poses[i], problem.environment);
+                    for (std::size_t j = i + 1; valid && j < poses.size(); ++j)
+                        valid = !footprintsOverlap(problem.robots[i].footprint, poses[i], problem.robots[j].footprint,
+                                                   poses[j]);
+                }
+            }
+        }
+        setup.getSpaceInformation()->freeState(probe);
+        return valid;
     }
 
     /** The validator's verdict with its first violations, for assertion messages. */

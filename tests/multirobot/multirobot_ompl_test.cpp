@@ -1,9 +1,13 @@
+#include <atomic>
 #include <cmath>
+#include <memory>
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
+#include <ompl/tools/config/SelfConfig.h>
 #include <ompl/util/Console.h>
 
 #include "MultiRobotTestProblems.h"
@@ -13,6 +17,7 @@
 #include "ompl_pushr/multirobot/MultiRobotSetup.h"
 #include "ompl_pushr/multirobot/MultiRobotStateSpace.h"
 #include "ompl_pushr/multirobot/MultiRobotValidityChecker.h"
+#include "ompl_pushr/multirobot/PlannerRegistry.h"
 #include "ompl_pushr/multirobot/PrioritizedPlanner.h"
 
 using namespace ompl_pushr;
@@ -32,37 +37,6 @@ namespace
         return test::mushrArena({{1.0, 3.0, 0.0}, {3.0, 3.0, -M_PI}}, {{3.0, 3.0, 0.0}, {1.0, 3.0, -M_PI}});
     }
 
-    /** Checks every edge of a joint path by its own dense sampling of each robot's steering curve
-        (space interpolation every 1 cm of the longest robot curve) with footprint tests written here. */
-    bool denselyValid(const MultiRobotProblem &problem, const MultiRobotSetup &setup, const og::PathGeometric &path)
-    {
-        const auto &space = *setup.getStateSpace()->as<MultiRobotStateSpace>();
-        ob::State *probe = setup.getSpaceInformation()->allocState();
-        bool valid = true;
-        for (std::size_t e = 0; valid && e + 1 < path.getStateCount(); ++e)
-        {
-            double longest = 0.0;
-            for (std::size_t i = 0; i < problem.robots.size(); ++i)
-                longest = std::max(longest, space.getSubspace(i)->distance(
-                                                path.getState(e)->as<ob::CompoundState>()->components[i],
-                                                path.getState(e + 1)->as<ob::CompoundState>()->components[i]));
-            const int samples = std::max(1, static_cast<int>(std::ceil(longest / 0.01)));
-            for (int k = 0; valid && k <= samples; ++k)
-            {
-                space.interpolate(path.getState(e), path.getState(e + 1), static_cast<double>(k) / samples, probe);
-                const std::vector<Pose2> poses = space.getPoses(probe);
-                for (std::size_t i = 0; valid && i < poses.size(); ++i)
-                {
-                    valid = !footprintCollides(problem.robots[i].footprint, poses[i], problem.environment);
-                    for (std::size_t j = i + 1; valid && j < poses.size(); ++j)
-                        valid = !footprintsOverlap(problem.robots[i].footprint, poses[i], problem.robots[j].footprint,
-                                                   poses[j]);
-                }
-            }
-        }
-        setup.getSpaceInformation()->freeState(probe);
-        return valid;
-    }
 }  // namespace
 
 TEST_F(MultiRobotOmplTest, JointSpaceHoldsOneCarSpacePerRobot)
@@ -146,7 +120,7 @@ TEST_F(MultiRobotOmplTest, CLCBSSolvesThroughSimpleSetup)
             EXPECT_NEAR(space.getPose(path.getState(k), i).x, solution.trajectories[i][k].pose.x, 1e-12);
     EXPECT_TRUE(setup.getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
     EXPECT_TRUE(path.check());
-    EXPECT_TRUE(denselyValid(problem, setup, path));
+    EXPECT_TRUE(test::denselyValid(problem, setup, path));
     const PlanValidationReport report = validatePlan(problem, solution.trajectories);
     EXPECT_TRUE(report.valid) << test::describe(report);
 
@@ -210,6 +184,170 @@ TEST_F(MultiRobotOmplTest, StockPlannerIsACentralisedBaseline)
     ASSERT_EQ(setup.solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
     const og::PathGeometric &path = setup.getSolutionPath();
     EXPECT_TRUE(path.check());
-    EXPECT_TRUE(denselyValid(problem, setup, path));
+    EXPECT_TRUE(test::denselyValid(problem, setup, path));
     EXPECT_TRUE(setup.getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+}
+
+TEST_F(MultiRobotOmplTest, JointSpaceFlagsComeFromItsRobots)
+{
+    MultiRobotProblem forward = swap();
+    MultiRobotProblem reversible = swap();
+    for (RobotModel &robot : reversible.robots)
+        robot.allowReverse = true;
+    MultiRobotProblem mixed = reversible;
+    mixed.robots[1].allowReverse = false;
+    for (const auto &[problem, reverses] : {std::pair{forward, false}, {reversible, true}, {mixed, false}})
+    {
+        MultiRobotSetup setup(problem);
+        setup.setup();
+        const ob::StateSpacePtr &space = setup.getStateSpace();
+        EXPECT_EQ(space->isMetricSpace(), reverses);
+        EXPECT_EQ(space->hasSymmetricDistance(), reverses);
+        EXPECT_EQ(space->hasSymmetricInterpolate(), reverses);
+        EXPECT_NO_THROW(space->sanityChecks());
+        // OMPL picks its nearest-neighbour structure from the flags: GNAT never returns on Dubins distances.
+        auto planner = std::make_shared<og::RRTConnect>(setup.getSpaceInformation());
+        std::unique_ptr<ompl::NearestNeighbors<int>> nn(
+            ompl::tools::SelfConfig::getDefaultNearestNeighbors<int>(planner.get()));
+        EXPECT_EQ(dynamic_cast<ompl::NearestNeighborsSqrtApprox<int> *>(nn.get()) != nullptr, !reverses);
+        EXPECT_TRUE(space->hasDefaultProjection());
+        EXPECT_EQ(space->getDefaultProjection()->getDimension(), 2 * problem.robots.size());
+    }
+}
+
+TEST_F(MultiRobotOmplTest, ReplacedGoalIsAnUnrecognizedGoalType)
+{
+    MultiRobotSetup setup(swap());
+    const auto &space = *setup.getStateSpace()->as<MultiRobotStateSpace>();
+    ob::ScopedState<> start(setup.getSpaceInformation()), goal(setup.getSpaceInformation());
+    space.setPoses(start.get(), swap().starts);
+    space.setPoses(goal.get(), swap().goals);
+    setup.setStartAndGoalStates(start, goal);
+    for (const char *name : {"CLCBS", "Prioritized"})
+    {
+        setup.setPlanner(allocatePlanner(name, setup.getSpaceInformation()));
+        ob::PlannerStatus status;
+        EXPECT_NO_THROW(status = setup.solve(5.0)) << name;
+        EXPECT_EQ(status, ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE) << name;
+    }
+}
+
+namespace
+{
+    /** A user's checker that adds a rule the environment does not know: nobody may cross x in [1.9, 2.1]. */
+    class NoMiddleBand : public MultiRobotValidityChecker
+    {
+    public:
+        using MultiRobotValidityChecker::MultiRobotValidityChecker;
+        bool isValid(const ob::State *state) const override
+        {
+            ++calls;
+            const auto &space = *si_->getStateSpace()->as<MultiRobotStateSpace>();
+            for (const Pose2 &pose : space.getPoses(state))
+                if (pose.x > 1.9 && pose.x < 2.1)
+                    return false;
+            return MultiRobotValidityChecker::isValid(state);
+        }
+        mutable std::atomic<unsigned> calls{0};
+    };
+}  // namespace
+
+TEST_F(MultiRobotOmplTest, UserValidityCheckersAreHonouredOrRefused)
+{
+    // A plain function checker: CLCBS cannot search with it, and says so at setup().
+    MultiRobotSetup lambda(swap());
+    lambda.setStateValidityChecker([](const ob::State *) { return true; });
+    lambda.setPlanner(std::make_shared<CLCBS>(lambda.getSpaceInformation()));
+    try
+    {
+        lambda.setup();
+        ADD_FAILURE() << "setup() accepted a checker CLCBS cannot use";
+    }
+    catch (const ompl::Exception &error)
+    {
+        EXPECT_NE(std::string(error.what()).find("MultiRobotValidityChecker"), std::string::npos) << error.what();
+    }
+
+    // A derived checker is honoured: the swap crosses the forbidden band, so the plan is rejected, not returned.
+    MultiRobotSetup banded(swap());
+    auto checker = std::make_shared<NoMiddleBand>(banded.getSpaceInformation(), swap().environment);
+    banded.setStateValidityChecker(checker);
+    auto planner = std::make_shared<CLCBS>(banded.getSpaceInformation());
+    banded.setPlanner(planner);
+    EXPECT_EQ(banded.solve(10.0), ob::PlannerStatus::ABORT);
+    EXPECT_FALSE(banded.haveSolutionPath());
+    EXPECT_GT(checker->calls.load(), 0u);
+    ob::PlannerData data(banded.getSpaceInformation());
+    planner->getPlannerData(data);
+    EXPECT_EQ(data.properties.at("checker rejected BOOLEAN"), "1");
+    EXPECT_EQ(data.properties.at("infeasible BOOLEAN"), "0");
+    EXPECT_EQ(data.properties.count("makespan REAL"), 0u) << "no metrics without a plan";
+
+    // ... and a plan that keeps its rules is returned.
+    MultiRobotProblem clear = swap();
+    clear.starts = {{0.8, 2.0, M_PI / 2}, {3.2, 2.0, M_PI / 2}};
+    clear.goals = {{0.8, 4.0, M_PI / 2}, {3.2, 4.0, M_PI / 2}};
+    MultiRobotSetup kept(clear);
+    kept.setStateValidityChecker(std::make_shared<NoMiddleBand>(kept.getSpaceInformation(), clear.environment));
+    kept.setPlanner(std::make_shared<CLCBS>(kept.getSpaceInformation()));
+    EXPECT_EQ(kept.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+TEST_F(MultiRobotOmplTest, InfeasibleAndTimeoutAreTellApartInPlannerData)
+{
+    MultiRobotProblem blockedGoal = swap();
+    blockedGoal.environment.circleObstacles.push_back({3.0, 3.0, 0.05});
+    MultiRobotSetup infeasible(blockedGoal);
+    auto clcbs = std::make_shared<CLCBS>(infeasible.getSpaceInformation());
+    infeasible.setPlanner(clcbs);
+    EXPECT_EQ(infeasible.solve(10.0), ob::PlannerStatus::INVALID_GOAL);
+    ob::PlannerData data(infeasible.getSpaceInformation());
+    clcbs->getPlannerData(data);
+    EXPECT_EQ(data.properties.at("infeasible BOOLEAN"), "1");
+    EXPECT_EQ(data.properties.count("makespan REAL"), 0u);
+    EXPECT_FALSE(clcbs->getSpecs().provingSolutionNonExistence);
+
+    MultiRobotSetup crowded(test::congestedCrossing());
+    auto busy = std::make_shared<CLCBS>(crowded.getSpaceInformation());
+    crowded.setPlanner(busy);
+    EXPECT_EQ(crowded.solve(0.3), ob::PlannerStatus::TIMEOUT);
+    ob::PlannerData timedOut(crowded.getSpaceInformation());
+    busy->getPlannerData(timedOut);
+    EXPECT_EQ(timedOut.properties.at("infeasible BOOLEAN"), "0");
+    EXPECT_EQ(timedOut.properties.count("flowtime REAL"), 0u);
+}
+
+TEST_F(MultiRobotOmplTest, RegistryAllocatesEveryNameItLists)
+{
+    MultiRobotSetup joint(swap());
+    auto single = std::make_shared<ob::SpaceInformation>(std::make_shared<PushReedsSheppStateSpace>());
+    ASSERT_GE(plannerNames().size(), 30u);
+    for (const PlannerInfo &info : registeredPlanners())
+    {
+        const ob::PlannerPtr planner = allocatePlanner(info.name, joint.getSpaceInformation());
+        ASSERT_TRUE(planner) << info.name;
+        EXPECT_EQ(planner->getSpaceInformation(), joint.getSpaceInformation());
+        EXPECT_EQ(canonicalPlannerName(info.name), info.name);
+        if (info.multiRobot)
+            EXPECT_THROW(allocatePlanner(info.name, single), ompl::Exception) << info.name;
+        else
+            EXPECT_TRUE(allocatePlanner(info.name, single)) << info.name;
+    }
+    EXPECT_EQ(canonicalPlannerName("geometric::RRTConnect"), "RRTConnect");
+    EXPECT_EQ(canonicalPlannerName("geometric_rrtstar"), "RRTstar");
+    EXPECT_EQ(canonicalPlannerName("pp"), "Prioritized");
+    EXPECT_EQ(canonicalPlannerName("clcbs"), "CLCBS");
+    EXPECT_EQ(canonicalPlannerName("NoSuchPlanner"), "");
+    try
+    {
+        allocatePlanner("NoSuchPlanner", single);
+        ADD_FAILURE() << "an unknown name was allocated";
+    }
+    catch (const ompl::Exception &error)
+    {
+        EXPECT_NE(std::string(error.what()).find("RRTConnect"), std::string::npos) << "lists the known names";
+    }
+    const ob::PlannerPtr batched = allocatePlanner("CLCBS", joint.getSpaceInformation(), {{"batch_size", "1"}});
+    EXPECT_EQ(batched->as<CLCBS>()->getBatchSize(), 1u);
+    EXPECT_THROW(allocatePlanner("CLCBS", joint.getSpaceInformation(), {{"no_such_parameter", "1"}}), ompl::Exception);
 }

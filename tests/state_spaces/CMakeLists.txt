@@ -1,6 +1,7 @@
 ompl_pushr_add_test(test_state_spaces
     SOURCES
         CarKinematicsTest.cpp
+        DubinsCurveTest.cpp
         PushReedsSheppStateSpaceTest.cpp
         StablePushingTest.cpp
     DEPENDS

@@ -11,6 +11,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "ompl_pushr/state_spaces/PushReedsSheppStateSpace.h"
 
@@ -79,7 +80,14 @@ TEST_P(PushSpacePlanning, StockPlannerFindsADrivableCollisionFreePath)
     setup.setup();
     ASSERT_FALSE(si->checkMotion(setup.getProblemDefinition()->getStartState(0),
                                  setup.getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState()));
-    const ob::PlannerStatus status = setup.solve(planningCase.planner == "RRTConnect" ? 10.0 : 1.5);
+    // Deterministic: a fixed seed, and an iteration budget rather than a time limit decides the result (the
+    // termination condition is evaluated once per planner iteration; 60 s only guards against a hang).
+    ompl::RNG::setSeed(42);
+    const unsigned budget = planningCase.planner == "RRTConnect" ? 20000u : 1000u;
+    unsigned evaluations = 0;
+    const ob::PlannerTerminationCondition iterations([&evaluations, budget] { return ++evaluations > budget; });
+    const ob::PlannerStatus status =
+        setup.solve(ob::plannerOrTerminationCondition(iterations, ob::timedPlannerTerminationCondition(60.0)));
     ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
 
     const og::PathGeometric &path = setup.getSolutionPath();

@@ -8,10 +8,12 @@ ompl_pushr_add_library(multirobot
         MultiRobotValidityChecker.cpp
         MultiRobotMotionValidator.cpp
         MultiRobotGoal.cpp
+        MultiRobotPathLengthObjective.cpp
         MultiRobotSetup.cpp
         MultiRobotPlanner.cpp
         CLCBS.cpp
         PrioritizedPlanner.cpp
+        PlannerRegistry.cpp
         detail/StaticObstacleIndex.cpp
         detail/HolonomicHeuristic.cpp
         detail/SpaceTimeAStar.cpp

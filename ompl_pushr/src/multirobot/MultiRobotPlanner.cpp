@@ -1,11 +1,14 @@
 #include "ompl_pushr/multirobot/MultiRobotPlanner.h"
 
 #include <algorithm>
+#include <typeinfo>
 
+#include <boost/core/demangle.hpp>
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
+#include "ompl_pushr/multirobot/MultiRobotGoal.h"
 #include "ompl_pushr/multirobot/MultiRobotSetup.h"
 #include "ompl_pushr/multirobot/MultiRobotStateSpace.h"
 #include "ompl_pushr/multirobot/MultiRobotValidityChecker.h"
@@ -25,7 +28,8 @@ namespace ompl_pushr
         specs_.optimizingPaths = false;
         specs_.multithreaded = false;
         specs_.directed = true;
-        specs_.provingSolutionNonExistence = true;
+        // A weighted, node-limited search that gives up is no proof that no plan exists.
+        specs_.provingSolutionNonExistence = false;
 
         for (const RobotModel &robot : space->getRobots())
             maxSteering_.push_back(robot.maxSteering);
@@ -77,63 +81,71 @@ namespace ompl_pushr
         maxSteering_.at(robot) = steering;
     }
 
+    std::string MultiRobotPlanner::checkerRefusal() const
+    {
+        const ob::StateValidityCheckerPtr &checker = si_->getStateValidityChecker();
+        if (dynamic_cast<const MultiRobotValidityChecker *>(checker.get()) != nullptr)
+            return "";
+        const std::string type = checker ? boost::core::demangle(typeid(*checker).name()) : "none";
+        return "the state validity checker is " + type + ", not a MultiRobotValidityChecker: " + getName() +
+               " searches with that checker's environment and footprints. Install a MultiRobotValidityChecker "
+               "(MultiRobotSetup does) or derive from it to add checks (plans are then verified against yours)";
+    }
+
+    void MultiRobotPlanner::setup()
+    {
+        ob::Planner::setup();
+        const std::string refusal = checkerRefusal();
+        if (!refusal.empty())
+            throw ompl::Exception(getName(), refusal);
+    }
+
     void MultiRobotPlanner::clear()
     {
         ob::Planner::clear();
         solution_ = MultiRobotSolution();
         path_.reset();
+        checkerRejected_ = false;
     }
 
-    ob::PlannerStatus MultiRobotPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    std::shared_ptr<ompl::geometric::PathGeometric> MultiRobotPlanner::jointPath() const
     {
-        checkValidity();
-        MultiRobotProblem problem = multiRobotProblemFrom(si_, pdef_, getName().c_str());
         const auto &space = *si_->getStateSpace()->as<MultiRobotStateSpace>();
-        for (std::size_t i = 0; i < problem.robots.size(); ++i)
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+        ob::State *state = si_->allocState();
+        const std::size_t steps = solution_.trajectories.front().size();
+        std::vector<Pose2> poses(solution_.trajectories.size());
+        for (std::size_t k = 0; k < steps; ++k)
         {
-            if (maxSteering_[i] > space.getRobot(i).maxSteering)
-                OMPL_WARN("%s: robot %zu plans with steering %.3f rad, above its space's %.3f rad", getName().c_str(),
-                          i, maxSteering_[i], space.getRobot(i).maxSteering);
-            problem.robots[i].maxSteering = maxSteering_[i];
+            for (std::size_t i = 0; i < poses.size(); ++i)
+                poses[i] = solution_.trajectories[i][k].pose;
+            space.setPoses(state, poses);
+            path->append(state);
         }
-        // Plans must pass the space information's own checker, whatever margin it adds.
-        CLCBSParameters parameters = parameters_;
-        const auto *checker = dynamic_cast<const MultiRobotValidityChecker *>(si_->getStateValidityChecker().get());
-        parameters.footprintInflation = std::max(parameters.footprintInflation, checker->getFootprintInflation());
+        si_->freeState(state);
+        return path;
+    }
 
-        InfeasibilityReason reason = InfeasibilityReason::None;
-        path_.reset();
-        OMPL_INFORM("%s: planning for %zu robots", getName().c_str(), problem.robots.size());
-        solution_ = plan(problem, parameters, ptc, reason);
-
-        switch (solution_.status)
-        {
-            case PlanningStatus::Solved:
+    bool MultiRobotPlanner::passesInstalledChecker(const ompl::geometric::PathGeometric &path) const
+    {
+        if (!si_->isValid(path.getState(0)))
+            return false;
+        for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
+            if (!si_->checkMotion(path.getState(k), path.getState(k + 1)))
             {
-                auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-                ob::State *state = si_->allocState();
-                const std::size_t steps = solution_.trajectories.front().size();
-                std::vector<Pose2> poses(problem.robots.size());
-                for (std::size_t k = 0; k < steps; ++k)
-                {
-                    for (std::size_t i = 0; i < poses.size(); ++i)
-                        poses[i] = solution_.trajectories[i][k].pose;
-                    space.setPoses(state, poses);
-                    path->append(state);
-                }
-                si_->freeState(state);
-                path_ = path;
-                pdef_->addSolutionPath(path, false, 0.0, getName());
-                OMPL_INFORM("%s: solved in %.3f s (makespan %.2f s, flowtime %.2f s, %zu conflicts)", getName().c_str(),
-                            solution_.runtime, solution_.makespan, solution_.flowtime, solution_.conflicts);
-                return ob::PlannerStatus::EXACT_SOLUTION;
+                OMPL_WARN("%s: the installed state validity checker rejects the motion from step %zu to %zu",
+                          getName().c_str(), k, k + 1);
+                return false;
             }
-            case PlanningStatus::Timeout:
-                OMPL_INFORM("%s: no solution: %s", getName().c_str(), solution_.message.c_str());
-                return ob::PlannerStatus::TIMEOUT;
-            case PlanningStatus::Approximate:
-            case PlanningStatus::Infeasible:
-                break;
+        return true;
+    }
+
+    ob::PlannerStatus MultiRobotPlanner::unsolvedStatus(InfeasibilityReason reason) const
+    {
+        if (solution_.status == PlanningStatus::Timeout)
+        {
+            OMPL_INFORM("%s: no solution: %s", getName().c_str(), solution_.message.c_str());
+            return ob::PlannerStatus::TIMEOUT;
         }
         OMPL_WARN("%s: infeasible: %s", getName().c_str(), solution_.message.c_str());
         switch (reason)
@@ -147,17 +159,79 @@ namespace ompl_pushr
         }
     }
 
+    ob::PlannerStatus MultiRobotPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        if (dynamic_cast<const MultiRobotGoal *>(pdef_->getGoal().get()) == nullptr)
+        {
+            OMPL_ERROR(
+                "%s: unrecognized goal type: the goal must be a MultiRobotGoal (every robot at its own pose "
+                "within tolerances; MultiRobotSetup installs one)",
+                getName().c_str());
+            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        }
+        const std::string refusal = checkerRefusal();
+        if (!refusal.empty())
+        {
+            OMPL_ERROR("%s: %s", getName().c_str(), refusal.c_str());
+            return ob::PlannerStatus::ABORT;
+        }
+        const auto &checker = static_cast<const MultiRobotValidityChecker &>(*si_->getStateValidityChecker());
+        derivedChecker_ = typeid(checker) != typeid(MultiRobotValidityChecker);
+        checkerRejected_ = false;
+
+        MultiRobotProblem problem = multiRobotProblemFrom(si_, pdef_, getName().c_str());
+        const auto &space = *si_->getStateSpace()->as<MultiRobotStateSpace>();
+        for (std::size_t i = 0; i < problem.robots.size(); ++i)
+        {
+            if (maxSteering_[i] > space.getRobot(i).maxSteering)
+                OMPL_WARN("%s: robot %zu plans with steering %.3f rad, above its space's %.3f rad", getName().c_str(),
+                          i, maxSteering_[i], space.getRobot(i).maxSteering);
+            problem.robots[i].maxSteering = maxSteering_[i];
+        }
+        // Plans must pass the space information's own checker, whatever margin it adds.
+        CLCBSParameters parameters = parameters_;
+        parameters.footprintInflation = std::max(parameters.footprintInflation, checker.getFootprintInflation());
+
+        InfeasibilityReason reason = InfeasibilityReason::None;
+        path_.reset();
+        OMPL_INFORM("%s: planning for %zu robots", getName().c_str(), problem.robots.size());
+        solution_ = plan(problem, parameters, ptc, reason);
+        if (!solution_.solved())
+            return unsolvedStatus(reason);
+
+        auto path = jointPath();
+        if (derivedChecker_ && !passesInstalledChecker(*path))
+        {
+            checkerRejected_ = true;
+            solution_.status = PlanningStatus::Infeasible;
+            solution_.message = "the plan is collision-free in the environment, but the installed " +
+                                boost::core::demangle(typeid(checker).name()) + " rejects it";
+            OMPL_WARN("%s: %s", getName().c_str(), solution_.message.c_str());
+            return ob::PlannerStatus::ABORT;
+        }
+        path_ = path;
+        pdef_->addSolutionPath(path, false, 0.0, getName());
+        OMPL_INFORM("%s: solved in %.3f s (makespan %.2f s, flowtime %.2f s, %zu conflicts)", getName().c_str(),
+                    solution_.runtime, solution_.makespan, solution_.flowtime, solution_.conflicts);
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+
     void MultiRobotPlanner::getPlannerData(ob::PlannerData &data) const
     {
         ob::Planner::getPlannerData(data);
         data.properties["high level expansions INTEGER"] = std::to_string(solution_.highLevelExpansions);
         data.properties["conflicts INTEGER"] = std::to_string(solution_.conflicts);
         data.properties["low level expansions INTEGER"] = std::to_string(solution_.lowLevelExpansions);
+        const bool gaveUp = solution_.status == PlanningStatus::Infeasible && !checkerRejected_;
+        data.properties["infeasible BOOLEAN"] = gaveUp ? "1" : "0";
+        if (derivedChecker_)
+            data.properties["checker rejected BOOLEAN"] = checkerRejected_ ? "1" : "0";
+        if (!path_)
+            return;
         data.properties["makespan REAL"] = std::to_string(solution_.makespan);
         data.properties["flowtime REAL"] = std::to_string(solution_.flowtime);
         data.properties["cost REAL"] = std::to_string(solution_.cost);
-        if (!path_)
-            return;
         // The joint plan as a chain of vertices, start to goal (the states stay owned by path_).
         const std::size_t steps = path_->getStateCount();
         for (std::size_t k = 0; k < steps; ++k)

@@ -2,10 +2,13 @@
 
 #include <ompl/util/Exception.h>
 
+#include "ompl_pushr/multirobot/CLCBS.h"
 #include "ompl_pushr/multirobot/MultiRobotGoal.h"
 #include "ompl_pushr/multirobot/MultiRobotMotionValidator.h"
+#include "ompl_pushr/multirobot/MultiRobotPathLengthObjective.h"
 #include "ompl_pushr/multirobot/MultiRobotStateSpace.h"
 #include "ompl_pushr/multirobot/MultiRobotValidityChecker.h"
+#include "ompl_pushr/multirobot/PlannerRegistry.h"
 
 namespace ob = ompl::base;
 
@@ -24,6 +27,17 @@ namespace ompl_pushr
         setStartState(start);
         setGoal(std::make_shared<MultiRobotGoal>(si_, problem_.goals, problem_.goalPositionTolerance,
                                                  problem_.goalYawTolerance));
+        setOptimizationObjective(std::make_shared<MultiRobotPathLengthObjective>(si_));
+    }
+
+    void MultiRobotSetup::setup()
+    {
+        if (!planner_)
+            planner_ = pa_ ? pa_(si_) : std::make_shared<CLCBS>(si_);
+        const std::string refusal = plannerRefusal(*planner_, getGoal().get());
+        if (!refusal.empty())
+            throw ompl::Exception("MultiRobotSetup", refusal);
+        ompl::geometric::SimpleSetup::setup();
     }
 
     MultiRobotProblem multiRobotProblemFrom(const ob::SpaceInformationPtr &si, const ob::ProblemDefinitionPtr &pdef,

@@ -22,20 +22,35 @@ namespace ompl_pushr
         - one time-synchronised ompl::geometric::PathGeometric on the joint space: waypoint k has
           every robot at time k * step duration, robots that arrived wait at their goals;
         - the per-robot timed trajectories (getSolution());
-        - PlannerData properties "high level expansions INTEGER", "conflicts INTEGER",
-          "low level expansions INTEGER", "makespan REAL", "flowtime REAL" (and "cost REAL"), which
-          ompl::tools::Benchmark turns into columns.
+        - PlannerData properties, which ompl::tools::Benchmark turns into columns: always
+          "high level expansions INTEGER", "conflicts INTEGER", "low level expansions INTEGER" and
+          "infeasible BOOLEAN" (1 when the search ended without a plan before the termination
+          condition: an invalid start or goal, a goal unreachable on the obstacle grid, or a search
+          that ran out of options); with a plan only, "makespan REAL", "flowtime REAL" and
+          "cost REAL" (absent, i.e. NULL in the database, rather than 0 when unsolved).
 
         Statuses: EXACT_SOLUTION; TIMEOUT when the termination condition fired (also when the
         constraint tree hit its memory limit); INVALID_START / INVALID_GOAL for a colliding,
-        out-of-bounds or overlapping start / goal; ABORT when the goal was proved unreachable or the
-        search ran out of options (OMPL 1.5.2 has no "infeasible" status; the log says which).
+        out-of-bounds or overlapping start / goal; ABORT when the search gave up otherwise ("infeasible"
+        is then 1; OMPL 1.5.2 has no "infeasible" status); UNRECOGNIZED_GOAL_TYPE for a goal that is not
+        a MultiRobotGoal (such as the GoalState of setStartAndGoalStates()).
+
+        The search checks states with the environment, footprints and inflation of the space
+        information's MultiRobotValidityChecker. A checker of a class derived from it is honoured as
+        well: the plan is then verified against its isValid() along every joint motion, and a plan it
+        rejects is not returned (ABORT, "checker rejected BOOLEAN" 1). Any other checker is refused:
+        setup() throws, naming it. PlannerSpecs are honest: directed, no approximate solutions, and no
+        proof of non-existence (the low level is a weighted, node-limited search).
         Every tunable is a declared parameter, including "robot<i>_max_steering" per robot. */
     class MultiRobotPlanner : public ompl::base::Planner
     {
     public:
         MultiRobotPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name);
         ~MultiRobotPlanner() override = default;
+
+        /** \brief Sets the planner up; throws ompl::Exception when the state validity checker is neither a
+            MultiRobotValidityChecker nor derived from one (see the class description). */
+        void setup() override;
 
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
@@ -87,6 +102,23 @@ namespace ompl_pushr
         MultiRobotSolution solution_;
         /** The joint path of the last solution (its states back getPlannerData()'s vertices). */
         std::shared_ptr<ompl::geometric::PathGeometric> path_;
+
+    private:
+        /** Why the installed state validity checker cannot be used (empty if it can). */
+        std::string checkerRefusal() const;
+
+        /** The joint path of the last solution's trajectories. */
+        std::shared_ptr<ompl::geometric::PathGeometric> jointPath() const;
+
+        /** Whether \e path passes the installed (derived) checker along every joint motion. */
+        bool passesInstalledChecker(const ompl::geometric::PathGeometric &path) const;
+
+        /** The status of an unsolved search. */
+        ompl::base::PlannerStatus unsolvedStatus(InfeasibilityReason reason) const;
+
+        /** Whether a derived checker rejected the last plan (reported only with such a checker). */
+        bool checkerRejected_{false};
+        bool derivedChecker_{false};
     };
 }  // namespace ompl_pushr
 

@@ -12,13 +12,17 @@ namespace ompl_pushr
 
     /** \brief An ompl::geometric::SimpleSetup for a MultiRobotProblem: the MultiRobotStateSpace, the
         joint validity checker and motion validator, the joint start and a MultiRobotGoal. Use it with
-        CLCBS or PrioritizedPlanner, or with any stock OMPL planner as a centralised baseline:
+        CLCBS or PrioritizedPlanner, or with a stock OMPL planner as a centralised baseline:
 
         \code
         ompl_pushr::MultiRobotSetup setup(problem);
-        setup.setPlanner(std::make_shared<ompl_pushr::CLCBS>(setup.getSpaceInformation()));
+        setup.setPlanner(ompl_pushr::allocatePlanner("CLCBS", setup.getSpaceInformation()));
         if (setup.solve(10.0) == ompl::base::PlannerStatus::EXACT_SOLUTION) ...
-        \endcode */
+        \endcode
+
+        setup() (which solve() calls) refuses, with an ompl::Exception that says what to use instead, a
+        planner whose paths would not be valid on this problem (plannerRefusal(): roadmap planners on
+        forward-only robots). Without a planner it uses CLCBS rather than OMPL's default choice. */
     class MultiRobotSetup : public ompl::geometric::SimpleSetup
     {
     public:
@@ -28,6 +32,10 @@ namespace ompl_pushr
 
         /** \brief The problem this setup was built from. */
         const MultiRobotProblem &getMultiRobotProblem() const { return problem_; }
+
+        /** \brief SimpleSetup::setup() with CLCBS as the default planner; throws ompl::Exception when
+            plannerRefusal() refuses the planner. */
+        void setup() override;
 
     private:
         MultiRobotProblem problem_;

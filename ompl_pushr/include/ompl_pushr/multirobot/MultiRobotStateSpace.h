@@ -5,10 +5,12 @@
 
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/RealVectorBounds.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/ClassForward.h>
 
 #include "ompl_pushr/multirobot/MultiRobotProblem.h"
 #include "ompl_pushr/multirobot/RobotModel.h"
+#include "ompl_pushr/plan/Trajectory.h"
 #include "ompl_pushr/state_spaces/PushReedsSheppStateSpace.h"
 
 namespace ompl_pushr
@@ -21,7 +23,14 @@ namespace ompl_pushr
         (Reeds-Shepp vs Dubins curves). A joint motion moves every robot along its own steering
         curve in lock-step (the compound interpolation), which is what a time-synchronised joint
         path means. The space also carries the team's common speed and time step, so a planner
-        on it knows the time discretisation of the problem. */
+        on it knows the time discretisation of the problem.
+
+        It answers OMPL's questions from its robots' spaces: it is a metric space, and its distance and
+        interpolation are symmetric, only if every robot may reverse. With a forward-only robot OMPL
+        therefore picks NearestNeighborsSqrtApprox rather than GNAT (which needs a metric and never
+        returns on Dubins distances), and planners that need symmetric motions can tell (see
+        plannerRefusal()). Its default projection is every robot's (x, y), for KPIECE1 and other
+        projection-based planners. */
     class MultiRobotStateSpace : public ompl::base::CompoundStateSpace
     {
     public:
@@ -64,6 +73,31 @@ namespace ompl_pushr
 
         /** \brief Seconds per time step (one motion primitive). */
         double getStepDuration() const { return stepDuration_; }
+
+        /** \brief True when every robot's space is a metric space (every robot may reverse). */
+        bool isMetricSpace() const override;
+
+        /** \brief True when every robot's distance is symmetric. */
+        bool hasSymmetricDistance() const override;
+
+        /** \brief True when every robot's interpolation is symmetric. */
+        bool hasSymmetricInterpolate() const override;
+
+        /** \brief Every robot space's checks, then OMPL's checks of the joint space minus what its robots
+            cannot meet: interpolation retracing (ties between shortest curves, see
+            PushReedsSheppStateSpace::sanityChecks()) and, with a forward-only robot, symmetry. */
+        void sanityChecks() const override;
+
+        /** \brief Registers the default projection: every robot's (x, y), in robot order, with cells of a
+            twentieth of the workspace's extent. */
+        void registerProjections() override;
+
+        /** \brief The timed trajectories of a joint path on this space, as the motion validator
+            checks it: along each edge every robot drives its own steering curve, all starting and ending
+            together, the edge lasting as long as the longest curve at the team's speed (the others drive
+            slower); one trajectory point per curve piece, gear from the piece, a wait for a robot whose
+            curve is empty. Edges on which nobody moves take no time. */
+        std::vector<Trajectory> timedTrajectories(const ompl::geometric::PathGeometric &path) const;
 
     private:
         std::vector<RobotModel> robots_;

@@ -1,36 +1,20 @@
 #ifndef OMPL_PUSHR_STATE_SPACES_PUSH_REEDS_SHEPP_STATE_SPACE_H
 #define OMPL_PUSHR_STATE_SPACES_PUSH_REEDS_SHEPP_STATE_SPACE_H
 
+#include <algorithm>
 #include <array>
 #include <ostream>
 #include <vector>
 
-#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/util/ClassForward.h>
 
 #include "ompl_pushr/state_spaces/CarKinematics.h"
+#include "ompl_pushr/state_spaces/CurveSegment.h"
 #include "ompl_pushr/state_spaces/Pose2.h"
 
 namespace ompl_pushr
 {
-    /** \brief One piece of a steering curve: an arc of the current mode's turning radius or a straight;
-        \e length in metres, negative = reverse gear. */
-    struct CurveSegment
-    {
-        enum class Kind
-        {
-            Left,
-            Straight,
-            Right
-        };
-        Kind kind;
-        double length;
-    };
-
-    /** \brief Total arc length of a curve (sum of |length|), metres. */
-    double curveLength(const std::vector<CurveSegment> &segments);
-
     OMPL_CLASS_FORWARD(PushReedsSheppStateSpace);
 
     /** \brief The SE(2) space of a car-like robot that either drives freely or pushes a block on its
@@ -47,8 +31,10 @@ namespace ompl_pushr
         extent bounds the longest curve in the workspace (the SE(2) extent is shorter); the metric and
         symmetry flags follow the mode, so OMPL picks a nearest-neighbour structure that tolerates the
         asymmetric Dubins distance; interpolate(..., firstTime, path, ...) (used by OMPL's default
-        ReedsSheppMotionValidator) follows the Dubins curve in forward-only modes. The default projection
-        is SE(2)'s (x, y), which projection-based planners such as KPIECE1 need.
+        ReedsSheppMotionValidator) follows the Dubins curve in forward-only modes; forward-only curves come
+        from shortestDubinsCurve(), because OMPL 1.5.2's Dubins solver aborts the process (an assertion
+        Debian keeps) on some nearly straight pairs. The default projection is SE(2)'s (x, y), which
+        projection-based planners such as KPIECE1 need.
 
         The mode is part of the space's configuration: set it before SpaceInformation::setup(), since
         planners cache nearest-neighbour choices and ranges there. Use one space per mode for planning
@@ -155,8 +141,12 @@ namespace ompl_pushr
         bool hasSymmetricInterpolate() const override { return isReverseAllowed(); }
 
         /** \brief OMPL's state space checks, minus the ones the curve family cannot meet (see the
-            implementation for why each is disabled). */
+            implementation for why each is disabled), with getDistanceAccuracy() as their tolerance. */
         void sanityChecks() const override;
+
+        /** \brief How accurate distance() is, metres: OMPL's Reeds-Shepp solver accepts a word that misses
+            the goal by up to 1e-6 radii, so 1e-5 max(1, rho). */
+        double getDistanceAccuracy() const { return 1e-5 * std::max(1.0, rho_); }
 
         /** \brief Prints the mode, radii and gear policies. */
         void printSettings(std::ostream &out) const override;
@@ -186,8 +176,6 @@ namespace ompl_pushr
         Parameters parameters_;
         Mode mode_;
         std::array<double, 2> turningRadius_;
-        /** One forward-only helper per mode: OMPL's Dubins solver reads its radius from the space. */
-        std::array<std::shared_ptr<ompl::base::DubinsStateSpace>, 2> dubins_;
     };
 }  // namespace ompl_pushr
 
