@@ -9,3 +9,7 @@ ompl_pushr_add_test(swept_footprint_test
     DEPENDS ompl_pushr::multirobot)
 # The swept kernels are private headers of the multirobot library.
 target_include_directories(swept_footprint_test PRIVATE ${PROJECT_SOURCE_DIR}/ompl_pushr/src/multirobot)
+ompl_pushr_add_test(stock_planners_test
+    SOURCES stock_planners_test.cpp
+    DEPENDS ompl_pushr::multirobot ompl_pushr::plan yaml-cpp
+    TIMEOUT 120)
