@@ -1,5 +1,6 @@
 # Fails when a file of the repository refers to a path outside it, e.g. a sibling folder such as
-# ../shared that a user who clones the repository alone does not have. A file may climb with "../"
+# the team's shared notes folder beside the checkout, which a user who clones the repository alone does
+# not have. A file may climb with "../"
 # only as far as its own depth below the root; a path built on the source folder may not climb at all.
 # Usage: cmake -DSOURCE_DIR=<repository root> -P CheckSelfContained.cmake
 cmake_minimum_required(VERSION 3.16)
@@ -8,6 +9,9 @@ if(NOT SOURCE_DIR)
 endif()
 get_filename_component(_root "${SOURCE_DIR}" ABSOLUTE)
 set(_self "tests/repository/CheckSelfContained.cmake")
+# Spelled in two parts so that this file does not itself name the folder it forbids.
+set(_sibling "sha")
+string(APPEND _sibling "red")
 
 # The files a clone has: git's tracked and not-ignored untracked files, or every file outside build
 # folders when the source is not a git checkout (a release tarball).
@@ -37,8 +41,8 @@ foreach(_file IN LISTS _files)
     foreach(_line IN LISTS _lines)
         math(EXPR _number "${_number} + 1")
         set(_problem "")
-        if(_line MATCHES "\\.\\./shared")
-            set(_problem "names the sibling folder ../shared")
+        if(_line MATCHES "\\.\\./${_sibling}")
+            set(_problem "names the sibling folder ../${_sibling}")
         elseif(_line MATCHES "(SOURCE_DIR|BINARY_DIR)[})\"]*[ +]*\"?/\\.\\.")
             set(_problem "climbs above a CMake source or binary folder")
         else()
