@@ -198,7 +198,7 @@ TEST_F(TrackingMPCTest, CollisionTermChangesTheChoice)
     const std::vector<OtherRobotState> others{{{0.9, 0.05, M_PI}, 0.4}};
 
     MPCParameters blind;
-    blind.collisionWeight = 0.0;
+    blind.disableInterRobotAvoidance();
     TrackingMPC ignoring(blind, openWorkspace());
     ignoring.setPlan(plan);
     const CarControl straightOn = ignoring.computeControl(plan.front().pose, 0.0, others);

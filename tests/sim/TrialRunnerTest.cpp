@@ -88,7 +88,7 @@ TEST_F(TrialRunnerTest, CarCarOverlapEndsTheTrialAsACollision)
 {
     // Head-on along one line; the MPCs' proximity term alone cannot resolve it with both plans insisting.
     MPCParameters blind;
-    blind.collisionWeight = 0.0;
+    blind.disableInterRobotAvoidance();
     TrialOptions options;
     options.mpc = blind;
     const Trajectory east = makePlan({0.0, 0.0, 0.0}, repeat(forward(), 15));

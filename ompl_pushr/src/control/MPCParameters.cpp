@@ -110,6 +110,11 @@ namespace ompl_pushr
         return check.problem();
     }
 
+    void MPCParameters::disableInterRobotAvoidance()
+    {
+        collisionWeight = 0.0;
+    }
+
     double MPCParameters::pushSteering() const
     {
         return std::min(pushSteeringLimit, physics.stableSteeringLimit(blockSize));

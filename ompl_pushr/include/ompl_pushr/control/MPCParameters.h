@@ -133,6 +133,11 @@ namespace ompl_pushr
         bool avoidObstacles{true};
         ///@}
 
+        /** \brief Turns off every way the controller reacts to the other robots (the proximity term a_col
+            and every avoidance mechanism added beside it), so that tracking alone is left: the ablation
+            study's GP baseline. */
+        void disableInterRobotAvoidance();
+
         /** \brief The steering while pushing: pushSteeringLimit, never above the stable-pushing limit. */
         double pushSteering() const;
 
