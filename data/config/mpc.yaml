@@ -36,3 +36,11 @@ gear_switch_tolerance: 0.05  # m: the gear changes this close to a cusp (or past
 
 # Feasibility: rollouts whose (planning or carrying) footprint leaves the arena are never chosen
 avoid_obstacles: true        # static obstacles make rollouts infeasible too
+
+# Inter-robot avoidance beside collision_weight (all off for the GP baseline)
+yield_to_others: true        # moving rollouts whose car body soon meets another car's are infeasible
+yield_clearance: 0.02        # m between two car bodies below which a rollout yields
+yield_steps: 4               # rollout steps the yield looks at (0.5 s)
+hold_schedule_for_laggards: true  # the shared plan clock waits while a robot is far behind
+schedule_hold_lag: 0.5       # s behind schedule that holds the shared clock
+schedule_hold_rate: 0.25      # plan s per s while held (never 0)

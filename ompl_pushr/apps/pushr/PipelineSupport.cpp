@@ -39,6 +39,10 @@ namespace ompl_pushr::cli
         line.number("bumper-friction", &bumperFriction, Range<double>::aboveUpTo(0.0, 5.0),
                     "bumper-block friction, replacing the scenario's physics (nan: the scenario's, whose default "
                     "0.2545 gives the paper's stable push limit of 0.17 rad)");
+        double stepDuration = defaults.stepDuration;
+        line.number("step", &stepDuration, Range<double>::between(0.0, 2.0),
+                    "seconds per CL-CBS step (0: 1/scale, but no finer than 0.5 s: a finer step only deepens the "
+                    "search of plans that are checked continuously anyway)");
         line.timeLimit(&timeLimit, "seconds of the whole run up to the plan, loading the scenario included");
         line.choice("assignment", &assignment, {"ta", "given"},
                     "ta: ECBS-TA assigns the blocks (PuSHR); given: the file's own assignment (format A), or block j "
@@ -56,6 +60,7 @@ namespace ompl_pushr::cli
                               invocation.parameters.segmentTimeLimit =
                                   std::min(invocation.parameters.segmentTimeLimit, timeLimit);
                               invocation.parameters.useGivenAssignment = assignment == "given";
+                              invocation.parameters.stepDuration = stepDuration;
                               if (std::isfinite(bumperFriction))
                                   invocation.bumperFriction = bumperFriction;
                               return body(invocation);

@@ -105,6 +105,10 @@ namespace ompl_pushr
 
         check.positive(goalTolerance, "goal_tolerance");
         check.positive(gearSwitchTolerance, "gear_switch_tolerance");
+        check.nonNegative(yieldClearance, "yield_clearance");
+        check.positive(scheduleHoldLag, "schedule_hold_lag");
+        check.positive(scheduleHoldRate, "schedule_hold_rate");
+        check.require(scheduleHoldRate <= 1.0, "schedule_hold_rate", "must be at most 1", scheduleHoldRate);
 
         check.positive(physics.contact.bumperFriction, "physics.bumper_friction");
         return check.problem();
@@ -113,6 +117,8 @@ namespace ompl_pushr
     void MPCParameters::disableInterRobotAvoidance()
     {
         collisionWeight = 0.0;
+        yieldToOthers = false;
+        holdScheduleForLaggards = false;
     }
 
     double MPCParameters::pushSteering() const

@@ -125,6 +125,17 @@ namespace ompl_pushr
         return true;
     }
 
+    bool TrackingMPC::meetsOther(const BoxFrame &box, unsigned step, unsigned yieldSteps, std::size_t otherCount) const
+    {
+        for (std::size_t o = 0; o < otherCount; ++o)
+        {
+            const BoxFrame &other = predictedBodies_[o * yieldSteps + step];
+            if (!boundingCirclesDisjoint(box, other) && overlaps(box, other))
+                return true;
+        }
+        return false;
+    }
+
     void TrackingMPC::updateProgress(const Pose2 &pose)
     {
         const auto &runs = path_.runs();
@@ -223,6 +234,20 @@ namespace ompl_pushr
                 predictedY_[o * steps + j] = others[o].pose.y + vy * t;
             }
         }
+        const unsigned yieldSteps = parameters_.yieldToOthers ? std::min(parameters_.yieldSteps, steps) : 0u;
+        if (predictedBodies_.size() < otherCount * yieldSteps)
+            predictedBodies_.resize(otherCount * yieldSteps);
+        // Bodies, not the padded footprints: a plan keeps the padded footprints apart, so a robot on its plan
+        // never yields.
+        const Footprint body = Footprint::body(parameters_.physics.car);
+        const Footprint otherBody = body.inflated(parameters_.yieldClearance);
+        for (std::size_t o = 0; o < otherCount; ++o)
+        {
+            const double c = std::cos(others[o].pose.yaw), s = std::sin(others[o].pose.yaw);
+            for (unsigned j = 0; j < yieldSteps; ++j)
+                predictedBodies_[o * yieldSteps + j] =
+                    makeBoxFrame(otherBody, predictedX_[o * steps + j], predictedY_[o * steps + j], c, s);
+        }
 
         const double cosYaw = std::cos(pose.yaw);
         const double sinYaw = std::sin(pose.yaw);
@@ -280,7 +305,9 @@ namespace ompl_pushr
                     // Left unnormalised here (lastRolloutPose() normalises): only x and y enter the cost.
                     const double yaw = pose.yaw + gear * local.yaw;
                     if (feasibleSteps == steps &&
-                        !isFeasible(makeBoxFrame(footprint, x, y, stepCos, stepSin), {x, y, yaw}))
+                        (!isFeasible(makeBoxFrame(footprint, x, y, stepCos, stepSin), {x, y, yaw}) ||
+                         (j < yieldSteps && !library.isStop(k) &&
+                          meetsOther(makeBoxFrame(body, x, y, stepCos, stepSin), j, yieldSteps, otherCount))))
                         feasibleSteps = j;
                     double lateral, arc;
                     project(x, y, lateral, arc);

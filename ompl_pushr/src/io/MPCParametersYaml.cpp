@@ -128,6 +128,14 @@ namespace ompl_pushr
                 real("gear_switch_tolerance", &MPCParameters::gearSwitchTolerance);
                 t["avoid_obstacles"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
                 { p.avoidObstacles = r.flag(n, k); };
+                t["yield_to_others"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
+                { p.yieldToOthers = r.flag(n, k); };
+                real("yield_clearance", &MPCParameters::yieldClearance);
+                whole("yield_steps", &MPCParameters::yieldSteps);
+                t["hold_schedule_for_laggards"] = [](const Reader &r, const YAML::Node &n, const std::string &k,
+                                                     MPCParameters &p) { p.holdScheduleForLaggards = r.flag(n, k); };
+                real("schedule_hold_lag", &MPCParameters::scheduleHoldLag);
+                real("schedule_hold_rate", &MPCParameters::scheduleHoldRate);
                 return t;
             }();
             return table;
@@ -204,6 +212,12 @@ namespace ompl_pushr
         line("goal_tolerance", formatNumber(p.goalTolerance));
         line("gear_switch_tolerance", formatNumber(p.gearSwitchTolerance));
         line("avoid_obstacles", p.avoidObstacles ? "true" : "false");
+        line("yield_to_others", p.yieldToOthers ? "true" : "false");
+        line("yield_clearance", formatNumber(p.yieldClearance));
+        line("yield_steps", std::to_string(p.yieldSteps));
+        line("hold_schedule_for_laggards", p.holdScheduleForLaggards ? "true" : "false");
+        line("schedule_hold_lag", formatNumber(p.scheduleHoldLag));
+        line("schedule_hold_rate", formatNumber(p.scheduleHoldRate));
         return out.str();
     }
 }  // namespace ompl_pushr

@@ -4,6 +4,14 @@ ompl_pushr_add_library(pipeline
     INCLUDE_DIR ${OMPL_PUSHR_CORE_INCLUDE_DIR}
     SOURCES
         PendingBlocks.cpp
+        SegmentRequest.cpp
+        SegmentPlanners.cpp
+        PreGoalSelection.cpp
+        PlanAssembly.cpp
+        PushOrder.cpp
+        ScenarioFeasibility.cpp
+        Parking.cpp
+        RoundPlanner.cpp
         PushrPlanner.cpp
         MonteCarloTrials.cpp
     DEPENDS

@@ -97,6 +97,20 @@ namespace ompl_pushr
         return run(planStarts(), seed);
     }
 
+    bool TrialRunner::holdsSchedule(const std::vector<TrackingMPC> &controllers) const
+    {
+        const MPCParameters &mpc = options_.mpc;
+        if (!mpc.holdScheduleForLaggards)
+            return false;
+        for (const TrackingMPC &controller : controllers)
+        {
+            const TrackingStatus &status = controller.getStatus();
+            if (status.state == TrackingState::Tracking && status.scheduleLag > mpc.scheduleHoldLag * mpc.speed)
+                return true;
+        }
+        return false;
+    }
+
     TrialMetrics TrialRunner::run(const std::vector<Pose2> &starts, std::uint64_t seed) const
     {
         require(starts.size() == plans_.size(), "give one start per plan");
@@ -159,6 +173,8 @@ namespace ompl_pushr
         std::vector<std::vector<OtherRobotState>> others(robots, std::vector<OtherRobotState>(robots - 1));
         std::vector<CarControl> commands(robots);
         bool allFinished = false;
+        // The shared plan clock: it follows the simulated time, but slows while a robot is far behind.
+        double scheduleTime = 0.0;
         while (simulator.time() < timeLimit - 1e-9)
         {
             for (std::size_t i = 0; i < robots; ++i)
@@ -171,7 +187,7 @@ namespace ompl_pushr
             allFinished = true;
             for (std::size_t i = 0; i < robots; ++i)
             {
-                commands[i] = controllers[i].computeControl(simulator.carPose(i), simulator.time(), others[i]);
+                commands[i] = controllers[i].computeControl(simulator.carPose(i), scheduleTime, others[i]);
                 const TrackingStatus &status = controllers[i].getStatus();
                 if (status.state == TrackingState::Tracking)
                     metrics.maxOffPlanDistance[i] = std::max(metrics.maxOffPlanDistance[i], status.offPlanDistance);
@@ -183,7 +199,13 @@ namespace ompl_pushr
                 stillMoving = stillMoving || simulator.appliedControl(i).speed != 0.0;
             if (allFinished && !stillMoving)
                 break;
+            const bool hold = holdsSchedule(controllers);
+            const double before = simulator.time();
             simulator.step(commands);
+            const double elapsed = simulator.time() - before;
+            scheduleTime += hold ? options_.mpc.scheduleHoldRate * elapsed : elapsed;
+            if (hold)
+                metrics.scheduleHeld += elapsed;
             recordTrace();
             updateArrivals();
             if (simulator.hasCollision())

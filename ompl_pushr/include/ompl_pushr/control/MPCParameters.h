@@ -133,9 +133,35 @@ namespace ompl_pushr
         bool avoidObstacles{true};
         ///@}
 
-        /** \brief Turns off every way the controller reacts to the other robots (the proximity term a_col
-            and every avoidance mechanism added beside it), so that tracking alone is left: the ablation
-            study's GP baseline. */
+        /** \name Inter-robot avoidance beside a_col
+            The plans keep the robots apart only when they are followed on schedule; these keep them apart
+            when a perturbed start, the actuators or a block make one fall behind or stray. */
+        ///@{
+        /** \brief Yield: a moving rollout whose car body comes within yieldClearance of another robot's body
+            (predicted at constant velocity along its heading) during the first yieldSteps steps is
+            infeasible, so the robot stops rather than drive into it. The plans keep the padded footprints
+            apart (at least 4 cm between bodies), so a robot on its plan never yields. */
+        bool yieldToOthers{true};
+        /** \brief Metres between two car bodies below which a rollout yields. */
+        double yieldClearance{0.02};
+        /** \brief Steps of the rollout the yield looks at (4 x 0.125 s = 0.5 s, 0.2 m at v). */
+        unsigned yieldSteps{4};
+        /** \brief Shared schedule: the plan clock every robot tracks slows to scheduleHoldRate while any
+            robot is more than scheduleHoldLag seconds behind its schedule, and runs on at full rate once it has
+            caught up (the plan re-timed by the hold), so that the robots keep the relative timing the plan was
+            checked with. Applied by whoever runs the robots together (TrialRunner, the hardware bridge). */
+        bool holdScheduleForLaggards{true};
+        /** \brief Seconds behind schedule beyond which a robot holds the shared schedule. */
+        double scheduleHoldLag{0.5};
+        /** \brief Rate of the shared clock while held (plan seconds per second). Never 0: a robot that stands
+            just behind its schedule, where waiting costs it less than moving, would wait for ever on a
+            stopped clock. */
+        double scheduleHoldRate{0.25};
+        ///@}
+
+        /** \brief Turns off every way the controller reacts to the other robots (the proximity term a_col,
+            the yield and the shared schedule's hold), so that tracking alone is left: the ablation study's
+            GP baseline. */
         void disableInterRobotAvoidance();
 
         /** \brief The steering while pushing: pushSteeringLimit, never above the stable-pushing limit. */

@@ -87,7 +87,10 @@ namespace ompl_pushr
         schedule moves on. So a robot drives onto its wait point and its goal instead of stalling short of
         them, and leaves a wait exactly when its plan does.
         Sequences whose footprint leaves the workspace (or, optionally, hits a static obstacle) at any step
-        are infeasible; only if all are, the one that stays feasible longest is taken.
+        are infeasible, and so (MPCParameters::yieldToOthers) are moving sequences whose footprint meets
+        another robot's body, predicted as for J_col, in the first yieldSteps steps: the robot stops for a
+        robot in its way instead of counting on a_col alone; only if all are, the one that stays feasible longest is
+       taken.
 
         The progress point is the plan sample nearest to the robot within a window ahead of the previous
         one (monotone), restricted to the current gear run; the reference point lies d_thr further, clipped
@@ -170,6 +173,8 @@ namespace ompl_pushr
         void updateProgress(const Pose2 &pose);
 
         /** \brief Whether the box lies in the workspace (bounds policy) and, if asked, clear of obstacles. */
+        /** Whether a rollout box at \e step meets another robot's predicted body. */
+        bool meetsOther(const BoxFrame &box, unsigned step, unsigned yieldSteps, std::size_t otherCount) const;
         bool isFeasible(const BoxFrame &box, const Pose2 &pose) const;
 
         std::string name_{"TrackingMPC"};
@@ -191,6 +196,8 @@ namespace ompl_pushr
         std::vector<double> stopArcLength_;
         std::vector<double> predictedX_;
         std::vector<double> predictedY_;
+        /** \brief The others' bodies at the first yieldSteps steps, [other * yieldSteps + step]. */
+        std::vector<BoxFrame> predictedBodies_;
     };
 }  // namespace ompl_pushr
 

@@ -19,23 +19,22 @@ namespace ompl_pushr
         pushing them to their goals, as one synchronised, re-validated Plan.
 
         @par Short description
-        ECBS-TA (or the scenario's given assignment) decides which robot pushes which block in which
-        round. Every round is then planned as four segments, each a multi-robot problem over all robots
-        (idle robots stay put):
-        - Approach: CL-CBS, approach profile (phi 0.314 rad, forward only; in later rounds the back-off
-          profile with reverse allowed), from the robots' poses to pre-goals finalStraightLength behind
-          the contact poses;
-        - FinalApproach: the straight last stretch until the bumper meets the block face (rear axle
-          front + size/2 + contactGap behind the block centre, 0.45 m + gap for MuSHR);
-        - Push: CL-CBS, push profile (the stable-pushing limit 0.17 rad, forward only, footprint
-          including the block), to pre-goals before the goal contact poses;
-        - FinalPush: the straight last stretch of the push.
-        Blocks that are not carried are box obstacles for everyone in every segment. A segment starts
-        for every robot only when the previous segment's makespan is over, so what is executed is
-        exactly what was verified; the original let each robot start its next segment on its own
-        (docs/original-pushr.md §7). Every straight segment is re-checked by validatePlan() of its problem
-        (a straight segment the validator rejects is planned with CL-CBS instead), and the whole plan by
-        checkPlan() against the scenario (Plan::valid).
+        Before any search, findInfeasibility() refuses scenarios no team of pushing cars can solve (a block
+        no car can get behind or deliver, overlapping goals, blocks that must each come before the other),
+        naming the blocks. ECBS-TA (or the scenario's given assignment) then decides which robot pushes which
+        block in which round, and PushOrder splits a round whose pushes need the same place (a car delivering
+        one block where another is pushed in) into consecutive rounds. Every round is planned by RoundPlanner
+        as synchronised segments over all robots (Approach, FinalApproach, Push, FinalPush, Release; see
+        there), appended by PlanAssembly: a segment starts for every robot only when the previous one is over,
+        so what is executed is exactly what was verified (the original let each robot start its next segment
+        on its own, docs/original-pushr.md §7). Robots without a task that stand in the way leave it (Parking):
+        parking is a choice, never a reason for "infeasible". CL-CBS plans at
+        PushrPlannerParameters::planningStepDuration() (no finer than 0.5 s whatever the scale). The whole
+        plan is checked by checkPlan() against the scenario (Plan::valid).
+
+        Each step has its own home, so that one can be swapped: SegmentPlanners (straight and CL-CBS
+        segments), PreGoalSelection (the straight final stretches), PushOrder (which pushes share a round),
+        Parking, RoundPlanner, PlanAssembly, ScenarioFeasibility.
 
         @par External documentation
         E. Talia, N. Thareja, C. Mavrogiannis, M. Schmittle, S. S. Srinivasa, PuSHR: A Multirobot
@@ -66,6 +65,13 @@ namespace ompl_pushr
         Plan plan(const Scenario &scenario) const;
 
     private:
+        /** Fills plan.rounds (ECBS-TA's or the given assignment, with conflicting pushes split into
+            consecutive rounds) and plan.blocksOfRobot; on failure returns why in plan.message. */
+        PlanningStatus assignRounds(const Scenario &scenario, const ompl::base::PlannerTerminationCondition &ptc,
+                                    Plan &plan) const;
+        /** Checks the finished plan against the scenario (Plan::valid) and summarises it. */
+        std::string checkedSummary(const Scenario &scenario, Plan &plan) const;
+
         std::string name_{"PushrPlanner"};
         PushrPlannerParameters parameters_;
     };

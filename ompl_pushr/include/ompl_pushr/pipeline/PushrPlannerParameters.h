@@ -1,6 +1,8 @@
 #ifndef OMPL_PUSHR_PIPELINE_PUSHR_PLANNER_PARAMETERS_H
 #define OMPL_PUSHR_PIPELINE_PUSHR_PLANNER_PARAMETERS_H
 
+#include <algorithm>
+
 #include "ompl_pushr/assignment/ScenarioAssignment.h"
 #include "ompl_pushr/multirobot/CLCBSParameters.h"
 #include "ompl_pushr/plan/PlanValidator.h"
@@ -19,8 +21,13 @@ namespace ompl_pushr
         ///@{
         /** \brief Speed of every plan, m/s (v_max). */
         double speed{kPaperSpeedLimit};
-        /** \brief Seconds per CL-CBS step; 0 means 1 / scenario.scale, as the original. */
+        /** \brief Seconds per CL-CBS step; 0 means automaticStepDuration(scenario.scale). */
         double stepDuration{0.0};
+        /** \brief The finest step chosen automatically, s. The original planned at 1 / scale s; but the plans
+            are continuous arcs checked continuously, so a finer step only deepens the search (at scale 4 twice
+            the steps per metre, and CL-CBS's effort grows with the depth of every robot's search), while the
+            scale keeps its other meaning, the task-assignment grid. */
+        double finestAutomaticStep{0.5};
         double approachSteeringLimit{kPaperFreeSteeringLimit};  ///< rad, phi_max when not pushing
         double backOffSteeringLimit{kPaperFreeSteeringLimit};   ///< rad
         /** \brief The control margin, rad: pushes are planned at the stable-pushing limit of the scenario's
@@ -80,6 +87,13 @@ namespace ompl_pushr
 
         /** \brief Options of the plan validator run on every segment. */
         PlanValidatorOptions validation;
+
+        /** \brief The CL-CBS step for a scenario of \e scale: stepDuration, or when it is 0, 1 / scale but no
+            finer than finestAutomaticStep. */
+        double planningStepDuration(double scale) const
+        {
+            return stepDuration > 0.0 ? stepDuration : std::max(1.0 / scale, finestAutomaticStep);
+        }
 
         /** \brief PuSHR's CL-CBS profile with the original's Dubins-shot range for forward-only search. */
         static CLCBSParameters forwardSearchParameters()

@@ -11,6 +11,7 @@
 
 #include "ompl_pushr/control/ControlLibrary.h"
 #include "ompl_pushr/control/MPCParameters.h"
+#include "ompl_pushr/control/TrackingMPC.h"
 #include "ompl_pushr/plan/Trajectory.h"
 #include "ompl_pushr/scenario/Scenario.h"
 #include "ompl_pushr/sim/Simulator.h"
@@ -79,6 +80,9 @@ namespace ompl_pushr
         std::vector<Pose2> finalBlockPoses;
         /** \brief Simulated seconds. */
         double duration{0.0};
+        /** \brief Simulated seconds the shared schedule was held for a robot behind it
+            (MPCParameters::holdScheduleForLaggards). */
+        double scheduleHeld{0.0};
         /** \brief The first collision of a car (time NaN and robots -1 without one; carB -1 for an obstacle
             or a wall). */
         SimulatorCollision firstCollision;
@@ -123,6 +127,8 @@ namespace ompl_pushr
         double planEndTime() const;
 
     private:
+        /** Whether a robot tracking its plan is too far behind for the shared clock to go on. */
+        bool holdsSchedule(const std::vector<TrackingMPC> &controllers) const;
         /** \brief OMPL_WARN if an actuation offset lets the applied push steering exceed the stable-pushing
             limit (the MPC itself never commands beyond it): such trials lose blocks by construction. */
         void warnIfPushesCannotHold() const;
