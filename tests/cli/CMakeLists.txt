@@ -14,3 +14,10 @@ ompl_pushr_add_test(assign_cli_test SOURCES assign_cli_test.cpp DEPENDS nlohmann
 add_dependencies(assign_cli_test pushr)
 ompl_pushr_add_test(check_cli_test SOURCES check_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(check_cli_test pushr)
+ompl_pushr_add_test(generate_cli_test SOURCES generate_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(generate_cli_test pushr)
+if(TARGET pushr_stress)
+    # The stress benchmark's smoke test: two tiny generated scenarios, one trial each, the CSVs' shape.
+    ompl_pushr_add_test(stress_smoke_test SOURCES stress_smoke_test.cpp LABELS cli)
+    add_dependencies(stress_smoke_test pushr_stress)
+endif()

@@ -4,6 +4,7 @@ add_executable(pushr
     CliSupport.cpp
     CommandLine.cpp
     ValidateCommand.cpp
+    GenerateCommand.cpp
     ClcbsCommand.cpp
     AssignCommand.cpp
     PipelineSupport.cpp
@@ -14,6 +15,7 @@ add_executable(pushr
 target_link_libraries(pushr PRIVATE ompl_pushr_io Boost::program_options)
 target_link_libraries(pushr PRIVATE ompl_pushr::pipeline)
 target_link_libraries(pushr PRIVATE ompl_pushr::assignment)
+target_link_libraries(pushr PRIVATE ompl_pushr::scenario)
 target_compile_definitions(pushr PRIVATE
     OMPL_PUSHR_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     OMPL_PUSHR_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_pushr")

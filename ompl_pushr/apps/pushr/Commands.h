@@ -32,6 +32,7 @@ namespace ompl_pushr::cli
 
     // One function per subcommand, each in its own <Name>Command.cpp.
     int runValidate(const std::vector<std::string> &arguments);
+    int runGenerate(const std::vector<std::string> &arguments);
     int runClcbs(const std::vector<std::string> &arguments);
     int runAssign(const std::vector<std::string> &arguments);
     int runPlan(const std::vector<std::string> &arguments);

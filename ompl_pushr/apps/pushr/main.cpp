@@ -16,6 +16,7 @@ namespace ompl_pushr::cli
     {
         static const std::vector<Command> registered = {
             {"validate", "check a PuSHR scenario file and print a summary", runValidate},
+            {"generate", "write random solvable PuSHR scenarios (both formats) into a folder", runGenerate},
             {"clcbs", "plan a CL-CBS benchmark instance and write the original's solution schema", runClcbs},
             {"assign", "ECBS-TA task assignment of a scenario or an ECBS-TA instance", runAssign},
             {"plan", "plan PuSHR on a scenario (assignment + CL-CBS), validate, write JSON/SVG", runPlan},

@@ -9,6 +9,7 @@ ompl_pushr_add_library(io
         ScenarioLoader.cpp
         ScenarioJson.cpp
         ScenarioSummary.cpp
+        ScenarioYaml.cpp
         PlanJson.cpp
         PlanSvg.cpp
         EcbsTaFormat.cpp
