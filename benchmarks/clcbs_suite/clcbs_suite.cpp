@@ -27,11 +27,13 @@
 #include <nlohmann/json.hpp>
 
 #include "ompl_pushr/io/AtomicFileWriter.h"
+#include "ompl_pushr/io/CsvField.h"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
 namespace cli = ompl_pushr::cli;
 namespace limits = ompl_pushr::limits;
+using ompl_pushr::csvField;
 
 namespace
 {
@@ -138,16 +140,6 @@ namespace
         std::ostringstream out;
         out << std::fixed << std::setprecision(digits) << value;
         return out.str();
-    }
-
-    std::string csvField(const std::string &text)
-    {
-        if (text.find_first_of(",\"\n") == std::string::npos)
-            return text;
-        std::string quoted = "\"";
-        for (const char c : text)
-            quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-        return quoted + "\"";
     }
 
     class SuiteRunner

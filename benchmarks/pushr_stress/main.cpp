@@ -36,6 +36,7 @@
 #include "GeneratorOptions.h"
 #include "StrictOptions.h"
 #include "ompl_pushr/io/AtomicFileWriter.h"
+#include "ompl_pushr/io/CsvField.h"
 #include "ompl_pushr/io/InputError.h"
 #include "ompl_pushr/io/OutputTarget.h"
 #include "ompl_pushr/io/ResourceLimits.h"
@@ -628,16 +629,6 @@ namespace
             std::printf("| %s | %zu | %s |\n", cause.c_str(), count, list.c_str());
         }
         printFailureKinds(results);
-    }
-
-    std::string csvField(const std::string &text)
-    {
-        if (text.find_first_of(",\"\n") == std::string::npos)
-            return text;
-        std::string quoted = "\"";
-        for (const char c : text)
-            quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-        return quoted + "\"";
     }
 
     std::string csvNumber(double value)

@@ -57,11 +57,12 @@ namespace ompl_pushr::test
         return result + "'";
     }
 
-    /** Runs build/bin/pushr with the arguments and no stdin; the output goes through two files in
+    /** Runs \e program with the arguments and no stdin; the output goes through two files in
         scratchDirectory, which are removed again so they never show up among a test's leftovers. */
-    inline CommandRun runPushr(const std::vector<std::string> &arguments, const fs::path &scratchDirectory)
+    inline CommandRun runProgram(const std::string &program, const std::vector<std::string> &arguments,
+                                 const fs::path &scratchDirectory)
     {
-        std::string command = shellQuoted(OMPL_PUSHR_BINARY_DIR "/bin/pushr");
+        std::string command = shellQuoted(program);
         for (const auto &argument : arguments)
             command += " " + shellQuoted(argument);
         const fs::path out = scratchDirectory / "stdout";
@@ -75,6 +76,12 @@ namespace ompl_pushr::test
         fs::remove(out);
         fs::remove(err);
         return result;
+    }
+
+    /** Runs build/bin/pushr with the arguments (runProgram()). */
+    inline CommandRun runPushr(const std::vector<std::string> &arguments, const fs::path &scratchDirectory)
+    {
+        return runProgram(OMPL_PUSHR_BINARY_DIR "/bin/pushr", arguments, scratchDirectory);
     }
 
     /** A test of one pushr subcommand (or of bare pushr, with no subcommand), each test in its own

@@ -31,17 +31,7 @@ namespace
 
     CommandRun runStress(const std::vector<std::string> &arguments, const fs::path &scratch)
     {
-        std::string command = shellQuoted(OMPL_PUSHR_BINARY_DIR "/bin/pushr_stress");
-        for (const std::string &argument : arguments)
-            command += " " + shellQuoted(argument);
-        const fs::path out = scratch / "stdout", err = scratch / "stderr";
-        command += " >" + shellQuoted(out.string()) + " 2>" + shellQuoted(err.string()) + " </dev/null";
-        const int status = std::system(command.c_str());
-        CommandRun result;
-        result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        result.out = readFile(out);
-        result.err = readFile(err);
-        return result;
+        return runProgram(OMPL_PUSHR_BINARY_DIR "/bin/pushr_stress", arguments, scratch);
     }
 
     class StressSmoke : public PushrCommandTest

@@ -27,9 +27,10 @@ namespace ompl_pushr
 
     /** \brief What ScenarioGenerator draws from: each scenario picks its robot and block counts, workspace
         size, scale, obstacle count and file format uniformly from these, then places everything by the
-        rules of ScenarioGenerator::rules(). The defaults cover the ranges of issue 10: 2-4 robots, 2-4
-        blocks, workspaces from 3 x 4 m to 6 x 8 m, scale 2 or 4, 0-4 box obstacles, both formats, goals as
-        close as 0.8 m, pushes of 1.5-3 m. */
+        rules of ScenarioGenerator::rules(); a drawn combination that leaves no room for them (4 robots, 4
+        blocks and 4 obstacles in 3 x 4 m) is drawn again, so crowded combinations are somewhat rarer. The defaults
+       cover the ranges of issue 10: 2-4 robots, 2-4 blocks, workspaces from 3 x 4 m to 6 x 8 m, scale 2 or 4, 0-4 box
+       obstacles, both formats, goals as close as 0.8 m, pushes of 1.5-3 m. */
     struct ScenarioGeneratorSettings
     {
         CountRange robots{2, 4};
