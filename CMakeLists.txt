@@ -45,3 +45,4 @@ if(OMPL_PUSHR_BUILD_TESTS)
 endif()
 
 include(OmplPushrPackaging)      # install(EXPORT) + ompl_pushrConfig.cmake
+include(OmplPushrDocs)           # the `docs` target (Doxygen)

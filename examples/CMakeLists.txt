@@ -13,3 +13,13 @@ if(OMPL_PUSHR_BUILD_TESTS)
         PASS_REGULAR_EXPRESSION "pushed [0-9.]+ m around the box in [0-9]+ states, valid"
         FAIL_REGULAR_EXPRESSION "INVALID")
 endif()
+
+# The API documentation's multi-robot tutorial (docs/api/multirobot-tutorial.md quotes it).
+add_executable(multi_robot_tutorial multi_robot_tutorial.cpp)
+target_link_libraries(multi_robot_tutorial PRIVATE ompl_pushr::multirobot)
+if(OMPL_PUSHR_BUILD_TESTS)
+    add_test(NAME examples.multi_robot_tutorial COMMAND multi_robot_tutorial)
+    set_tests_properties(examples.multi_robot_tutorial PROPERTIES TIMEOUT 60 LABELS examples
+        PASS_REGULAR_EXPRESSION "CLCBS: exact solution, [0-9]+ waypoints, makespan [0-9.]+ s, plan checker: valid"
+        FAIL_REGULAR_EXPRESSION "INVALID")
+endif()

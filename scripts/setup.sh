@@ -12,6 +12,10 @@ packages=(
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libyaml-cpp-dev nlohmann-json3-dev
     libgtest-dev
+    # Benchmark logs -> Planner Arena database (ompl_benchmark_statistics), its plots, the `docs` target.
+    ompl-demos
+    python3-matplotlib
+    doxygen
 )
 
 if [[ "${1:-}" == "--no-install" ]]; then

@@ -1,0 +1,33 @@
+# Smoke tests of the ompl::tools::Benchmark programs: tiny settings, the logs become a Planner Arena
+# database (scripts/benchmark_database.py, Debian's ompl_benchmark_statistics), checked with sqlite3.
+if(NOT OMPL_PUSHR_BUILD_BENCHMARKS)
+    return()
+endif()
+find_program(OMPL_PUSHR_BENCHMARK_STATISTICS ompl_benchmark_statistics)
+if(NOT OMPL_PUSHR_BENCHMARK_STATISTICS)
+    message(WARNING "ompl_benchmark_statistics (Debian's ompl-demos) not found: no benchmark database tests")
+    return()
+endif()
+set(_smoke ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_smoke_test.py --database-script
+    ${PROJECT_SOURCE_DIR}/scripts/benchmark_database.py)
+
+# One push of ex1 (forward only, so PRMstar is refused and left out) and one back-off approach of ex9
+# (reverse allowed: PRMstar runs).
+add_test(NAME benchmarks.single_robot_push_database
+    COMMAND ${_smoke} --program $<TARGET_FILE:single_robot_push_benchmark>
+        --planners RRTConnect,KPIECE1,PRMstar --experiments 2
+        --columns time,status,solved,correct_solution,checker_verdict,checker_violations
+        -- --runs 2 --time-limit 0.5 --jobs 2 --planners RRTConnect KPIECE1 PRMstar
+        --filter "^(ex1_round1_push_robot1|ex9_round2_approach_robot1)$")
+
+# One approach of ex1 and one CL-CBS instance of five cars; CLCBS with and without batching, the
+# prioritized planner and a stock planner as a centralised baseline.
+add_test(NAME benchmarks.multi_robot_database
+    COMMAND ${_smoke} --program $<TARGET_FILE:multi_robot_benchmark>
+        "--planners" "CLCBS[batch_size=0],CLCBS[batch_size=2],Prioritized,RRTConnect" --experiments 2
+        --columns time,status,makespan,flowtime,conflicts,high_level_expansions,infeasible,checker_verdict
+        -- --runs 2 --time-limit 0.5 --jobs 2 --planners CLCBS:batch_size=0 CLCBS:batch_size=2 Prioritized RRTConnect
+        --instance-filter "map50by50/agents5/empty/.*_ex0[.]yaml$"
+        --filter "^(ex1_round1_approach|map_50by50_obst0_agents5_ex0)$")
+set_tests_properties(benchmarks.single_robot_push_database benchmarks.multi_robot_database
+    PROPERTIES TIMEOUT 120 LABELS benchmarks)
