@@ -119,7 +119,12 @@ namespace ompl_pushr::benchmark
         std::size_t colon = text.find(':');
         spec.name = canonicalPlannerName(text.substr(0, colon));
         if (spec.name.empty())
-            throw std::invalid_argument("--planners " + text + ": no such planner (`pushr planners` lists them)");
+        {
+            std::string known;
+            for (const std::string &name : plannerNames())
+                known += " " + name;
+            throw std::invalid_argument("--planners " + text + ": no such planner; the registry has" + known);
+        }
         spec.label = spec.name;
         std::string suffix;
         while (colon != std::string::npos)
@@ -162,7 +167,8 @@ namespace ompl_pushr::benchmark
             "regular expression searched in the problem names")(
             "no-simplify", po::bool_switch()->notifier([&options](bool off) { options.simplify = !off; }),
             "do not simplify solutions (no simplified-solution columns)")(
-            "verbose", po::bool_switch(&options.verbose), "OMPL's log messages and Benchmark's progress bars");
+            "verbose", po::bool_switch(&options.verbose), "OMPL's log messages and Benchmark's progress bars")(
+            "list", po::bool_switch(&options.list), "print the names of the problems and exit");
     }
 
     void finishBenchmarkOptions(BenchmarkOptions &options, const std::string &program)
@@ -188,6 +194,12 @@ namespace ompl_pushr::benchmark
     int runExperiments(const std::vector<Experiment> &experiments, const BenchmarkOptions &options,
                        const std::string &program)
     {
+        if (options.list)
+        {
+            for (const Experiment &experiment : experiments)
+                std::cout << experiment.name << "\n";
+            return 0;
+        }
         fs::create_directories(options.output);
         const double budget =
             options.planners.size() * options.runs * 1.5 * options.timeLimit + 60.0;  // s per experiment

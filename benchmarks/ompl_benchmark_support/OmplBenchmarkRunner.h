@@ -47,10 +47,11 @@ namespace ompl_pushr::benchmark
         std::string filter;  ///< regular expression searched in the problem names
         bool simplify{true};
         bool verbose{false};
+        bool list{false};  ///< print the problem names (after --filter) and run nothing
     };
 
     /** Declares --runs, --time-limit, --memory-limit, --seed, --jobs, --output, --planners, --filter,
-        --no-simplify and --verbose, with \e options' values as defaults. */
+        --no-simplify, --verbose and --list, with \e options' values as defaults. */
     void addBenchmarkOptions(boost::program_options::options_description &description, BenchmarkOptions &options);
 
     /** Checks and completes the options after parsing (planner specs, --jobs); a usage error prints one line
@@ -68,7 +69,8 @@ namespace ompl_pushr::benchmark
     /** Runs every experiment in a child process of its own (--jobs at a time): OMPL's generator is seeded
         with seed + index before anything else, so the outcome does not depend on --jobs or on the other
         experiments, and a planner that crashes or hangs takes only its experiment down (a child still
-        running at planners x runs x 1.5 x time limit + 60 s is killed). Progress goes to stderr. Returns
+        running at planners x runs x 1.5 x time limit + 60 s is killed). Progress goes to stderr. With --list it
+        prints the experiments' names instead. Returns
         the program's exit code: 0 when every experiment wrote its log or had no applicable planner, 1
         otherwise. */
     int runExperiments(const std::vector<Experiment> &experiments, const BenchmarkOptions &options,

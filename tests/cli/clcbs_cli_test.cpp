@@ -87,6 +87,39 @@ TEST_F(ClcbsCommand, PrioritizedPlannerAndUnbatchedSearchAlsoValidate)
     }
 }
 
+// A stock OMPL planner of the registry as a centralised baseline: its plan passes the same validator, and the
+// schedule runs from the starts to the goals (its times are not on the step lattice).
+TEST_F(ClcbsCommand, StockPlannerFromTheRegistryPlansTheJointSpace)
+{
+    const CommandRun result =
+        run({kEmpty5, "-o", file("solution.yaml"), "--json", "--time-limit", "20", "--planner", "RRTConnect"});
+    ASSERT_TRUE(result.exitCode == 0 || result.exitCode == 3) << result.out << result.err;
+    const nlohmann::json json = result.json();
+    EXPECT_EQ(json["planner"], "RRTConnect");
+    if (result.exitCode == 3)
+    {
+        EXPECT_EQ(json["status"], "timeout");
+        EXPECT_FALSE(fs::exists(file("solution.yaml")));
+        return;
+    }
+    EXPECT_EQ(json["status"], "solved");
+    EXPECT_EQ(json["validated"], true);
+    const YAML::Node solution = YAML::LoadFile(file("solution.yaml"));
+    const YAML::Node instance = YAML::LoadFile(kEmpty5);
+    for (const auto &agent : instance["agents"])
+    {
+        const YAML::Node schedule = solution["schedule"][agent["name"].as<std::string>()];
+        ASSERT_GE(schedule.size(), 2u) << agent["name"];
+        EXPECT_NEAR(schedule[0]["t"].as<double>(), 0.0, 1e-9);
+        for (const auto &[point, pose] : {std::make_pair(schedule[0], agent["start"]),
+                                          std::make_pair(schedule[schedule.size() - 1], agent["goal"])})
+        {
+            EXPECT_NEAR(point["x"].as<double>(), pose[0].as<double>(), 1e-3);
+            EXPECT_NEAR(point["y"].as<double>(), pose[1].as<double>(), 1e-3);
+        }
+    }
+}
+
 // Robot 2 starts 1 cm from an obstacle: the old swept check, which counted a near-touch within 2 % of
 // the car's length as contact, saw no way out and called it infeasible (the original benchmark's only
 // false "infeasible" in our runs). The exact check plans it, with CL-CBS and the prioritized planner.

@@ -1,7 +1,9 @@
 // pushr clcbs: plans a CL-CBS benchmark instance with the original's car, re-checks the plan with
 // the independent validator and writes it in the original's output schema.
+#include <chrono>
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +15,9 @@
 #include "ompl_pushr/io/InputError.h"
 #include "ompl_pushr/io/ScenarioJson.h"
 #include "ompl_pushr/multirobot/CLCBSSearch.h"
+#include "ompl_pushr/multirobot/MultiRobotSetup.h"
+#include "ompl_pushr/multirobot/MultiRobotStateSpace.h"
+#include "ompl_pushr/multirobot/PlannerRegistry.h"
 #include "ompl_pushr/multirobot/PrioritizedSearch.h"
 #include "ompl_pushr/plan/TimeLimit.h"
 #include "ompl_pushr/plan/PlanValidator.h"
@@ -25,18 +30,62 @@ namespace ompl_pushr::cli
         {
             return present ? nlohmann::json(value) : nlohmann::json(nullptr);
         }
+
+        /** The planners --planner takes: ours by their short names, then the registry's names. */
+        std::vector<std::string> plannerChoices()
+        {
+            std::vector<std::string> choices{"clcbs", "pp"};
+            for (const std::string &name : plannerNames())
+                choices.push_back(name);
+            return choices;
+        }
+
+        /** A stock OMPL planner of the registry on the instance's MultiRobotSetup: a centralised baseline. Its
+            joint path becomes the robots' timed trajectories; cost is the path length. Throws
+            std::invalid_argument with plannerRefusal()'s message for a planner that cannot work here. */
+        MultiRobotSolution solveWithStockPlanner(const std::string &name, const MultiRobotProblem &problem,
+                                                 const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            MultiRobotSetup setup(problem);
+            const ompl::base::PlannerPtr planner = allocatePlanner(name, setup.getSpaceInformation());
+            if (const std::string refusal = plannerRefusal(*planner, setup.getGoal().get()); !refusal.empty())
+                throw std::invalid_argument(refusal);
+            setup.setPlanner(planner);
+            const auto started = std::chrono::steady_clock::now();
+            const ompl::base::PlannerStatus status = setup.solve(ptc);
+            MultiRobotSolution solution;
+            solution.runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            solution.message = status.asString();
+            if (status == ompl::base::PlannerStatus::INVALID_START || status == ompl::base::PlannerStatus::INVALID_GOAL)
+                solution.status = PlanningStatus::Infeasible;
+            if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
+                return solution;
+            const ompl::geometric::PathGeometric &path = setup.getSolutionPath();
+            solution.status = PlanningStatus::Solved;
+            solution.trajectories = setup.getStateSpace()->as<MultiRobotStateSpace>()->timedTrajectories(path);
+            solution.cost = path.length();
+            for (const double arrival : arrivalTimes(solution.trajectories))
+            {
+                solution.makespan = std::max(solution.makespan, arrival);
+                solution.flowtime += arrival;
+            }
+            return solution;
+        }
     }  // namespace
 
     int runClcbs(const std::vector<std::string> &arguments)
     {
         CommandLine line(
             "clcbs",
-            "usage: pushr clcbs INSTANCE.yaml -o SOLUTION.yaml [--time-limit S] [--batch K] [--planner clcbs|pp] "
+            "usage: pushr clcbs INSTANCE.yaml -o SOLUTION.yaml [--time-limit S] [--batch K] [--planner NAME] "
             "[--format auto|clcbs|csdo] [--json]\n\n"
             "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format, or CSDO's: obstacles [x, y, r], yaw "
             "counter-clockwise) with the original's car, checks the plan with the independent plan validator and "
             "writes it in the original's output schema, yaw in the instance's convention (makespan and flowtime in "
-            "its units: steps * 2.118). Exit 0 solved and validated, 3 timeout or infeasible (no "
+            "its units: steps * 2.118). --planner takes clcbs, pp (prioritized) or any planner of the registry "
+            "(ompl_pushr/multirobot/PlannerRegistry.h); a stock OMPL planner then plans the joint space as a "
+            "centralised baseline. Exit 0 solved and "
+            "validated, 3 timeout or infeasible (no "
             "output file), 4 if the plan fails validation (a planner bug)");
         double timeLimit = 60.0;
         unsigned batch = CLCBSParameters::originalBenchmark().batchSize;
@@ -46,7 +95,8 @@ namespace ompl_pushr::cli
         line.timeLimit(&timeLimit, "seconds of the whole run, reading the instance included");
         line.number("batch", &batch, Range<unsigned>::between(0, static_cast<unsigned>(limits::kMaxRobots)),
                     "agents planned jointly per batch; later batches avoid earlier ones (0 = all at once)");
-        line.choice("planner", &planner, {"clcbs", "pp"}, "clcbs or pp (prioritized planning)");
+        line.choice("planner", &planner, plannerChoices(),
+                    "clcbs, pp (prioritized planning) or a planner of the registry (CLCBS, RRTConnect, ...)");
         line.choice("format", &formatName, {"auto", "clcbs", "csdo"},
                     "instance convention: clcbs, csdo, or auto (obstacles [x, y, r] or none: csdo)");
         line.flag("json", "print one JSON object instead of the summary");
@@ -80,9 +130,22 @@ namespace ompl_pushr::cli
                 CLCBSParameters parameters = instance.parameters;
                 parameters.batchSize = batch;
 
-                MultiRobotSolution solution = planner == "clcbs"
-                                                  ? CLCBSSearch(instance.problem, parameters).solve(ptc)
-                                                  : PrioritizedSearch(instance.problem, parameters).solve(ptc);
+                const std::string canonical = canonicalPlannerName(planner);
+                MultiRobotSolution solution;
+                if (canonical == "CLCBS")
+                    solution = CLCBSSearch(instance.problem, parameters).solve(ptc);
+                else if (canonical == "Prioritized")
+                    solution = PrioritizedSearch(instance.problem, parameters).solve(ptc);
+                else
+                    try
+                    {
+                        solution = solveWithStockPlanner(canonical, instance.problem, ptc);
+                    }
+                    catch (const std::invalid_argument &refusal)
+                    {
+                        std::cerr << "pushr clcbs: --planner " << planner << ": " << refusal.what() << "\n";
+                        return static_cast<int>(kExitUsage);
+                    }
 
                 PlanValidationReport report;
                 if (solution.solved())
