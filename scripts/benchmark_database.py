@@ -9,6 +9,7 @@
    - the OMPL version: Debian builds OMPL with an empty version string (OMPL_VERSION ""), so the
      experiments' version column says "OMPL version" or "OMPL 0.0.0"; it becomes "OMPL <pkg-config
      --modversion ompl>";
+   - OMPL 1.5.2 labels ABORT "Unknown status" (a second time) in the status enum: it becomes "Abort";
    - our planners' unsolved searches: OMPL 1.5.2 has no "infeasible" status, so CLCBS and Prioritized end
      a search that ran out of options with ABORT and the run property infeasible = 1. Such runs get the
      status "Infeasible" (a value added to the status enum), so that Planner Arena's status chart tells
@@ -70,6 +71,10 @@ def fix_up(database, version, relabel):
     if version:
         cursor.execute("UPDATE experiments SET version = ? WHERE version IN ('OMPL version', 'OMPL 0.0.0', 'OMPL ', "
                        "'OMPL')", ("OMPL " + version,))
+    # OMPL 1.5.2's PlannerStatus::asString() has no text for ABORT (value 8) and writes "Unknown status" a second
+    # time into the logs' status enum; the value after CRASH is ABORT.
+    cursor.execute("UPDATE enums SET description = 'Abort' WHERE name = 'status' AND description = 'Unknown status' "
+                   "AND value > 0")
     if relabel and "infeasible" in columns(cursor, "runs"):
         abort = cursor.execute("SELECT value FROM enums WHERE name = 'status' AND description = 'Abort'").fetchone()
         if abort is not None:
@@ -174,8 +179,9 @@ def plots(rows, folder):
         axis.bar([p + 0.2 for p in positions], checked, width=0.4, label="accepted by the plan checker")
         axis.set_xticks(list(positions))
         axis.set_xticklabels(names)
-        axis.set_ylim(0, 105)
-        axis.legend(loc="lower right", fontsize="small")
+        axis.set_ylim(0, 125)
+        axis.set_yticks(range(0, 101, 20))
+        axis.legend(loc="upper center", ncol=2, fontsize="small")
 
     figure("time", time_boxes, "time of exact solutions [s]")
     figure("success", success_bars, "runs [%]")

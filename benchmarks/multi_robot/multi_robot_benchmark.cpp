@@ -12,14 +12,11 @@
    database, when unsolved). Every run of every planner gets "checker verdict BOOLEAN" and
    "checker violations INTEGER": the independent plan checker (validatePlan) on the final path, for exact
    solutions only. */
-#include <filesystem>
 #include <iostream>
-#include <regex>
 
 #include "BenchmarkProblems.h"
 #include "OmplBenchmarkRunner.h"
 #include "PaperBenchmarkSupport.h"
-#include "ompl_pushr/io/ScenarioLoader.h"
 #include "ompl_pushr/multirobot/MultiRobotSetup.h"
 #include "ompl_pushr/multirobot/MultiRobotStateSpace.h"
 
@@ -41,13 +38,10 @@ namespace
         for (std::size_t i = 0; i < problem.problem.robotCount(); ++i)
             moving += robotMoves(problem.problem, i) ? 1 : 0;
         return benchmarkProblem(
-            setup, problem.name, problem.problem, problem.search,
-            [space](const og::PathGeometric &path) { return space->timedTrajectories(path); }, options,
-            {{"phase TEXT", problem.phase},
-             {"robots INTEGER", std::to_string(problem.problem.robotCount())},
+            setup, problem, [space](const og::PathGeometric &path) { return space->timedTrajectories(path); }, options,
+            {{"robots INTEGER", std::to_string(problem.problem.robotCount())},
              {"moving_robots INTEGER", std::to_string(moving)},
-             {"forward_only BOOLEAN", space->hasSymmetricDistance() ? "0" : "1"},
-             {"source TEXT", std::filesystem::path(problem.source).filename().string()}},
+             {"forward_only BOOLEAN", space->hasSymmetricDistance() ? "0" : "1"}},
             log);
     }
 }  // namespace
@@ -63,9 +57,8 @@ int main(int argc, char **argv)
     std::string instanceFilter = R"(map50by50/agents(5|10)/.*_ex0\.yaml$)";
     bool noScenarios = false;
     po::options_description description("usage: " + std::string(kProgram) + " [options]");
-    description.add_options()("scenarios", po::value(&scenarioDir)->default_value(scenarioDir),
-                              "folder of the PuSHR scenario files (the eight of the paper are read)")(
-        "no-scenarios", po::bool_switch(&noScenarios), "leave out the scenarios' problems")(
+    addScenarioOption(description, scenarioDir);
+    description.add_options()("no-scenarios", po::bool_switch(&noScenarios), "leave out the scenarios' problems")(
         "instances", po::value(&instanceDir)->default_value(instanceDir), "folder of CL-CBS benchmark instances")(
         "instance-filter", po::value(&instanceFilter)->default_value(instanceFilter),
         "regular expression searched in the instances' paths below --instances; empty string: none");
@@ -76,24 +69,11 @@ int main(int argc, char **argv)
     {
         std::vector<BenchmarkProblem> problems;
         if (!noScenarios)
-            for (const auto &[file, paperName] : kPaperScenarios)
-                for (BenchmarkProblem &joint : scenarioPhaseProblems(loadScenario(scenarioDir + "/" + file + ".yaml")))
-                    problems.push_back(std::move(joint));
+            problems = paperScenarioPhaseProblems(scenarioDir);
         if (!instanceFilter.empty())
             for (BenchmarkProblem &instance : clcbsInstanceProblems(instanceDir, instanceFilter))
                 problems.push_back(std::move(instance));
-        const std::regex filter(options.filter);
-        std::vector<Experiment> experiments;
-        for (const BenchmarkProblem &problem : problems)
-            if (std::regex_search(problem.name, filter))
-                experiments.push_back({problem.name, [&problem, &options](const std::string &log)
-                                       { return benchmarkTeam(problem, options, log); }});
-        if (experiments.empty())
-        {
-            std::cerr << kProgram << ": no problem matches the filters\n";
-            return 2;
-        }
-        return runExperiments(experiments, options, kProgram);
+        return runProblems(problems, options, kProgram, benchmarkTeam);
     }
     catch (const std::exception &e)
     {

@@ -21,6 +21,7 @@
 #include "PaperBenchmarkSupport.h"
 #include "StrictOptions.h"
 #include "ompl_pushr/io/AtomicFileWriter.h"
+#include "ompl_pushr/io/ScenarioLoader.h"
 #include "ompl_pushr/multirobot/MultiRobotPlanner.h"
 #include "ompl_pushr/multirobot/PlannerRegistry.h"
 #include "ompl_pushr/plan/PlanValidator.h"
@@ -262,16 +263,52 @@ namespace ompl_pushr::benchmark
         return failed == 0 ? 0 : 1;
     }
 
-    std::size_t benchmarkProblem(og::SimpleSetup &setup, const std::string &experiment,
-                                 const MultiRobotProblem &problem, const CLCBSParameters &search,
-                                 const TrajectoriesOfPath &trajectories, const BenchmarkOptions &options,
-                                 const std::map<std::string, std::string> &parameters, const std::string &logPath)
+    int runProblems(const std::vector<BenchmarkProblem> &problems, const BenchmarkOptions &options,
+                    const std::string &program,
+                    const std::function<std::size_t(const BenchmarkProblem &, const BenchmarkOptions &,
+                                                    const std::string &)> &benchmarkOne)
     {
+        const std::regex filter(options.filter);
+        std::vector<Experiment> experiments;
+        for (const BenchmarkProblem &problem : problems)
+            if (std::regex_search(problem.name, filter))
+                experiments.push_back({problem.name, [&problem, &options, &benchmarkOne](const std::string &log)
+                                       { return benchmarkOne(problem, options, log); }});
+        if (experiments.empty())
+        {
+            std::cerr << program << ": no problem matches --filter " << options.filter << "\n";
+            return 2;
+        }
+        return runExperiments(experiments, options, program);
+    }
+
+    void addScenarioOption(po::options_description &description, std::string &folder)
+    {
+        description.add_options()("scenarios", po::value(&folder)->default_value(folder),
+                                  "folder of the PuSHR scenario files (the eight of the paper are read)");
+    }
+
+    std::vector<BenchmarkProblem> paperScenarioPhaseProblems(const std::string &folder)
+    {
+        std::vector<BenchmarkProblem> problems;
+        for (const auto &[file, paperName] : kPaperScenarios)
+            for (BenchmarkProblem &problem : scenarioPhaseProblems(loadScenario(folder + "/" + file + ".yaml")))
+                problems.push_back(std::move(problem));
+        return problems;
+    }
+
+    std::size_t benchmarkProblem(og::SimpleSetup &setup, const BenchmarkProblem &problem,
+                                 const TrajectoriesOfPath &trajectories, const BenchmarkOptions &options,
+                                 std::map<std::string, std::string> parameters, const std::string &logPath)
+    {
+        const std::string &experiment = problem.name;
+        parameters["phase TEXT"] = problem.phase;
+        parameters["source TEXT"] = fs::path(problem.source).filename().string();
         ot::Benchmark benchmark(setup, experiment);
         std::size_t planners = 0;
         for (const PlannerSpec &spec : options.planners)
         {
-            const ob::PlannerPtr planner = allocate(spec, setup.getSpaceInformation(), search);
+            const ob::PlannerPtr planner = allocate(spec, setup.getSpaceInformation(), problem.search);
             if (const std::string refusal = plannerRefusal(*planner, setup.getGoal().get()); !refusal.empty())
             {
                 std::cerr << experiment << ": leaving out " << spec.label << ": " << refusal << "\n";
@@ -287,8 +324,9 @@ namespace ompl_pushr::benchmark
             const std::size_t space = key.rfind(' ');
             benchmark.addExperimentParameter(key.substr(0, space), key.substr(space + 1), value);
         }
-        benchmark.setPostRunEvent([&](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
-                                  { addCheckerVerdict(setup, problem, trajectories, options.verbose, *planner, run); });
+        benchmark.setPostRunEvent(
+            [&](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
+            { addCheckerVerdict(setup, problem.problem, trajectories, options.verbose, *planner, run); });
         ot::Benchmark::Request request(options.timeLimit, options.memoryLimitMb, options.runs, 0.05, options.verbose,
                                        false, options.simplify);
         benchmark.benchmark(request);

@@ -14,6 +14,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
+#include "BenchmarkProblems.h"
 #include "ompl_pushr/multirobot/CLCBSParameters.h"
 #include "ompl_pushr/multirobot/MultiRobotProblem.h"
 
@@ -76,19 +77,33 @@ namespace ompl_pushr::benchmark
     int runExperiments(const std::vector<Experiment> &experiments, const BenchmarkOptions &options,
                        const std::string &program);
 
+    /** Runs \e benchmarkOne (which writes the log of one problem to the path it is given and returns the number of
+        planners it benchmarked) on every problem whose name --filter matches, with runExperiments(). Returns its
+        exit code, or 2 with a message when no problem matches. */
+    int runProblems(const std::vector<BenchmarkProblem> &problems, const BenchmarkOptions &options,
+                    const std::string &program,
+                    const std::function<std::size_t(const BenchmarkProblem &, const BenchmarkOptions &,
+                                                    const std::string &)> &benchmarkOne);
+
     /** The plan checker's view of a solution path: the robots' timed trajectories on \e problem. */
     using TrajectoriesOfPath = std::function<std::vector<Trajectory>(const ompl::geometric::PathGeometric &)>;
 
-    /** ompl::tools::Benchmark on \e setup (whose problem is \e problem) for \e options' planners,
-        written to \e logPath. CLCBS and Prioritized get \e search before their spec's parameters; a planner
-        that plannerRefusal() refuses here is left out with a message on stderr. Every run gets
-        "checker verdict BOOLEAN" (the final path passes validatePlan() on \e problem) and
-        "checker violations INTEGER" when it ended with an exact solution, and nothing otherwise.
-        \e parameters become experiment parameters. Returns the number of planners benchmarked. */
-    std::size_t benchmarkProblem(ompl::geometric::SimpleSetup &setup, const std::string &experiment,
-                                 const MultiRobotProblem &problem, const CLCBSParameters &search,
+    /** ompl::tools::Benchmark on \e setup (whose problem is \e problem) for \e options' planners, written to
+        \e logPath. CLCBS and Prioritized get the problem's search parameters before their spec's parameters; a
+        planner that plannerRefusal() refuses here is left out with a message on stderr. Every run gets
+        "checker verdict BOOLEAN" (the final path passes validatePlan() on the problem) and
+        "checker violations INTEGER" when it ended with an exact solution, and nothing otherwise. The problem's
+        phase and source, and \e parameters ("name TYPE" -> value), become experiment parameters. Returns the
+        number of planners benchmarked. */
+    std::size_t benchmarkProblem(ompl::geometric::SimpleSetup &setup, const BenchmarkProblem &problem,
                                  const TrajectoriesOfPath &trajectories, const BenchmarkOptions &options,
-                                 const std::map<std::string, std::string> &parameters, const std::string &logPath);
+                                 std::map<std::string, std::string> parameters, const std::string &logPath);
+
+    /** Declares --scenarios (the folder of the paper's eight scenario files) with \e folder's value as default. */
+    void addScenarioOption(boost::program_options::options_description &description, std::string &folder);
+
+    /** scenarioPhaseProblems() of the paper's eight scenarios in \e folder, in the paper's table order. */
+    std::vector<BenchmarkProblem> paperScenarioPhaseProblems(const std::string &folder);
 }  // namespace ompl_pushr::benchmark
 
 #endif

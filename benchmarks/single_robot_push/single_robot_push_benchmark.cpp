@@ -10,9 +10,7 @@
    independent plan checker (validatePlan) on the final path, for exact solutions only. Planners that
    cannot return valid paths on a problem (plannerRefusal(): roadmaps on forward-only cars) are left out
    of it with a message. */
-#include <filesystem>
 #include <iostream>
-#include <regex>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
@@ -21,7 +19,6 @@
 #include "BenchmarkProblems.h"
 #include "OmplBenchmarkRunner.h"
 #include "PaperBenchmarkSupport.h"
-#include "ompl_pushr/io/ScenarioLoader.h"
 #include "ompl_pushr/multirobot/MultiRobotStateSpace.h"
 #include "ompl_pushr/validity/CarSpaceSetup.h"
 
@@ -34,19 +31,13 @@ namespace
 {
     const char *kProgram = "single_robot_push_benchmark";
 
-    /** The car of \e robot in PushReedsSheppStateSpace: Mode::Pushing for a push, Mode::Free otherwise. */
+    /** The problem's car in PushReedsSheppStateSpace: Mode::Pushing for a push, Mode::Free otherwise. */
     std::shared_ptr<PushReedsSheppStateSpace> carSpace(const BenchmarkProblem &problem)
     {
-        const RobotModel &robot = problem.problem.robots.front();
-        PushReedsSheppStateSpace::Parameters parameters;
-        parameters.wheelbase = robot.wheelbase;
-        parameters.freeSteeringLimit = robot.maxSteering;
-        parameters.pushSteeringLimit = robot.maxSteering;
-        parameters.freeReverseAllowed = robot.allowReverse;
-        parameters.pushReverseAllowed = robot.allowReverse;
         const auto mode =
             problem.phase == "push" ? PushReedsSheppStateSpace::Mode::Pushing : PushReedsSheppStateSpace::Mode::Free;
-        auto space = std::make_shared<PushReedsSheppStateSpace>(parameters, mode);
+        auto space =
+            std::make_shared<PushReedsSheppStateSpace>(carSpaceParameters(problem.problem.robots.front()), mode);
         space->setBounds(axleBoundsOf(problem.problem.environment));
         return space;
     }
@@ -84,12 +75,10 @@ namespace
         setup.setStartAndGoalStates(start, goal, solo.goalPositionTolerance);
         setup.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
         setup.setup();
-        return benchmarkProblem(setup, problem.name, solo, problem.search, trajectoriesOf(solo), options,
-                                {{"phase TEXT", problem.phase},
-                                 {"reverse_allowed BOOLEAN", solo.robots.front().allowReverse ? "1" : "0"},
+        return benchmarkProblem(setup, problem, trajectoriesOf(solo), options,
+                                {{"reverse_allowed BOOLEAN", solo.robots.front().allowReverse ? "1" : "0"},
                                  {"turning_radius REAL", std::to_string(space->getTurningRadius())},
-                                 {"box_obstacles INTEGER", std::to_string(solo.environment.boxObstacles.size())},
-                                 {"source TEXT", std::filesystem::path(problem.source).filename().string()}},
+                                 {"box_obstacles INTEGER", std::to_string(solo.environment.boxObstacles.size())}},
                                 log);
     }
 }  // namespace
@@ -102,31 +91,17 @@ int main(int argc, char **argv)
     options.plannerNames = {"RRT", "RRTConnect", "RRTstar", "PRMstar", "BITstar", "KPIECE1", "SST"};
     std::string scenarioDir = OMPL_PUSHR_SCENARIO_DIR;
     po::options_description description("usage: " + std::string(kProgram) + " [options]");
-    description.add_options()("scenarios", po::value(&scenarioDir)->default_value(scenarioDir),
-                              "folder of the PuSHR scenario files (the eight of the paper are read)");
+    addScenarioOption(description, scenarioDir);
     addBenchmarkOptions(description, options);
     parseCommandLine(argc, argv, description, kProgram);
     finishBenchmarkOptions(options, kProgram);
     try
     {
-        const std::regex filter(options.filter);
         std::vector<BenchmarkProblem> problems;
-        for (const auto &[file, paperName] : kPaperScenarios)
-            for (const BenchmarkProblem &joint :
-                 scenarioPhaseProblems(loadScenario(scenarioDir + "/" + file + ".yaml")))
-                for (BenchmarkProblem &solo : singleRobotProblems(joint))
-                    if (std::regex_search(solo.name, filter))
-                        problems.push_back(std::move(solo));
-        std::vector<Experiment> experiments;
-        for (const BenchmarkProblem &problem : problems)
-            experiments.push_back({problem.name, [&problem, &options](const std::string &log)
-                                   { return benchmarkCar(problem, options, log); }});
-        if (experiments.empty())
-        {
-            std::cerr << kProgram << ": --filter " << options.filter << " matches no problem\n";
-            return 2;
-        }
-        return runExperiments(experiments, options, kProgram);
+        for (const BenchmarkProblem &joint : paperScenarioPhaseProblems(scenarioDir))
+            for (BenchmarkProblem &solo : singleRobotProblems(joint))
+                problems.push_back(std::move(solo));
+        return runProblems(problems, options, kProgram, benchmarkCar);
     }
     catch (const std::exception &e)
     {

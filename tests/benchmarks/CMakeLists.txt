@@ -20,7 +20,7 @@ add_test(NAME benchmarks.single_robot_push_database
         -- --runs 2 --time-limit 0.5 --jobs 2 --planners RRTConnect KPIECE1 PRMstar
         --filter "^(ex1_round1_push_robot1|ex9_round2_approach_robot1)$")
 
-# One approach of ex1 and one CL-CBS instance of five cars; CLCBS with and without batching, the
+# One push of ex6 (Prioritized finds it infeasible) and one CL-CBS instance of five cars; CLCBS with and without batching, the
 # prioritized planner and a stock planner as a centralised baseline.
 add_test(NAME benchmarks.multi_robot_database
     COMMAND ${_smoke} --program $<TARGET_FILE:multi_robot_benchmark>
@@ -28,6 +28,6 @@ add_test(NAME benchmarks.multi_robot_database
         --columns time,status,makespan,flowtime,conflicts,high_level_expansions,infeasible,checker_verdict
         -- --runs 2 --time-limit 0.5 --jobs 2 --planners CLCBS:batch_size=0 CLCBS:batch_size=2 Prioritized RRTConnect
         --instance-filter "map50by50/agents5/empty/.*_ex0[.]yaml$"
-        --filter "^(ex1_round1_approach|map_50by50_obst0_agents5_ex0)$")
+        --filter "^(ex6_round1_push|map_50by50_obst0_agents5_ex0)$")
 set_tests_properties(benchmarks.single_robot_push_database benchmarks.multi_robot_database
     PROPERTIES TIMEOUT 120 LABELS benchmarks)

@@ -72,6 +72,13 @@ def main():
             "SELECT COUNT(*) FROM runs WHERE checker_verdict IS NOT NULL AND NOT (solved = 1 AND "
             "approximate_solution = 0)").fetchone()[0]
         check(verdict_without_exact == 0, "%d verdicts on runs without an exact solution" % verdict_without_exact)
+        labels = [row[0] for row in cursor.execute("SELECT description FROM enums WHERE name = 'status'")]
+        check(labels.count("Unknown status") == 1 and "Abort" in labels, "status enum not relabelled: %s" % labels)
+        if "infeasible" in columns:
+            mislabelled = cursor.execute(
+                "SELECT COUNT(*) FROM runs JOIN enums ON enums.name = 'status' AND enums.value = runs.status "
+                "WHERE runs.infeasible = 1 AND enums.description != 'Infeasible'").fetchone()[0]
+            check(mislabelled == 0, "%d infeasible runs without the Infeasible status" % mislabelled)
         for name in ("time.png", "time.svg", "success.png", "success.svg"):
             check(os.path.getsize(os.path.join(plots, name)) > 0, "plot %s missing" % name)
     print("ok: %d experiments, runs per planner %s" % (experiments, runs_per_planner))

@@ -515,8 +515,8 @@ task2: [[3, 2.5, 1.5708], [3, 4.5, 1.5708]]
                             "--assignment best: must be ta or given");
             catalogue.usage("ClcbsNegativeBatch", {"clcbs", "{dir}/x.yaml", "--batch", "-1"},
                             "--batch -1: must be a whole number from 0 to 1000");
-            catalogue.usage("ClcbsUnknownPlanner", {"clcbs", "{dir}/x.yaml", "--planner", "rrt"},
-                            "--planner rrt: must be clcbs or pp");
+            catalogue.usage("ClcbsUnknownPlanner", {"clcbs", "{dir}/x.yaml", "--planner", "astar"},
+                            "--planner astar: must be clcbs, pp, CLCBS, Prioritized,");
             catalogue.usage("ClcbsNanTimeLimit", {"clcbs", "{dir}/x.yaml", "--time-limit", "nan"},
                             "--time-limit nan: must be");
             catalogue.usage("AssignInfiniteW", {"assign", ex1, "--w", "inf"}, "--w inf: must be a finite number >= 1");

@@ -95,8 +95,9 @@ namespace ompl_pushr::cli
         line.timeLimit(&timeLimit, "seconds of the whole run, reading the instance included");
         line.number("batch", &batch, Range<unsigned>::between(0, static_cast<unsigned>(limits::kMaxRobots)),
                     "agents planned jointly per batch; later batches avoid earlier ones (0 = all at once)");
-        line.choice("planner", &planner, plannerChoices(),
-                    "clcbs, pp (prioritized planning) or a planner of the registry (CLCBS, RRTConnect, ...)");
+        line.choice(
+            "planner", &planner, plannerChoices(),
+            "clcbs, pp (prioritized planning) or a planner of the registry as it spells them (CLCBS, RRTConnect, ...)");
         line.choice("format", &formatName, {"auto", "clcbs", "csdo"},
                     "instance convention: clcbs, csdo, or auto (obstacles [x, y, r] or none: csdo)");
         line.flag("json", "print one JSON object instead of the summary");

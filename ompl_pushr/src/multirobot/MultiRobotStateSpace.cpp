@@ -72,6 +72,17 @@ namespace ompl_pushr
         }
     }  // namespace
 
+    PushReedsSheppStateSpace::Parameters carSpaceParameters(const RobotModel &robot)
+    {
+        PushReedsSheppStateSpace::Parameters parameters;
+        parameters.wheelbase = robot.wheelbase;
+        parameters.freeSteeringLimit = robot.maxSteering;
+        parameters.pushSteeringLimit = robot.maxSteering;
+        parameters.freeReverseAllowed = robot.allowReverse;
+        parameters.pushReverseAllowed = robot.allowReverse;
+        return parameters;
+    }
+
     ob::RealVectorBounds axleBoundsOf(const Environment &environment)
     {
         const double grow = environment.boundsPolicy == BoundsPolicy::FootprintInside ? environment.boundsMargin : 0.0;
@@ -92,15 +103,10 @@ namespace ompl_pushr
             throw ompl::Exception("MultiRobotStateSpace", "a team needs at least one robot");
         for (const RobotModel &robot : robots_)
         {
-            PushReedsSheppStateSpace::Parameters parameters;
-            parameters.wheelbase = robot.wheelbase;
             // Mode::Free throughout: a multi-robot phase has one limit per robot (the pushing phase
             // is expressed by that robot's model, e.g. a smaller steering limit and no reverse).
-            parameters.freeSteeringLimit = robot.maxSteering;
-            parameters.pushSteeringLimit = robot.maxSteering;
-            parameters.freeReverseAllowed = robot.allowReverse;
-            parameters.pushReverseAllowed = robot.allowReverse;
-            auto space = std::make_shared<PushReedsSheppStateSpace>(parameters, PushReedsSheppStateSpace::Mode::Free);
+            auto space = std::make_shared<PushReedsSheppStateSpace>(carSpaceParameters(robot),
+                                                                    PushReedsSheppStateSpace::Mode::Free);
             space->setBounds(axleBounds);
             addSubspace(space, 1.0);
         }

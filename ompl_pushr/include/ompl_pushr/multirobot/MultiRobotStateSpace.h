@@ -105,6 +105,10 @@ namespace ompl_pushr
         double stepDuration_;
     };
 
+    /** \brief The PushReedsSheppStateSpace parameters of \e robot: its wheelbase, and its steering limit and gear
+        policy in both modes (a RobotModel is one driving phase). */
+    PushReedsSheppStateSpace::Parameters carSpaceParameters(const RobotModel &robot);
+
     /** \brief The axle bounds of a problem's workspace (grown by the margin under FootprintInside). */
     ompl::base::RealVectorBounds axleBoundsOf(const Environment &environment);
 }  // namespace ompl_pushr
