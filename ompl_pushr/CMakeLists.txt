@@ -2,7 +2,7 @@
 # visible. Data flows one way: scenario -> assignment -> multirobot planning -> plan -> control ->
 # sim; io and the pushr CLI sit on top and are the only places that touch files.
 set(OMPL_PUSHR_CORE_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
-foreach(area plan scenario multirobot assignment control sim pipeline io)
+foreach(area plan scenario multirobot assignment control sim pipeline ablation io)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/CMakeLists.txt)
         add_subdirectory(src/${area})
     endif()

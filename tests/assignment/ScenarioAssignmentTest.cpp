@@ -180,7 +180,7 @@ TEST(ScenarioAssignment, RankingStartsAtTheOptimumAndHasAMedian)
             EXPECT_LE(ranking.front().cost, greedy) << name;
         }
         const RankedAssignment &median = medianAssignment(ranking);
-        EXPECT_EQ(&median, &ranking[(ranking.size() - 1) / 2]);
+        EXPECT_EQ(&median, &ranking[ranking.size() / 2]);  // the (floor(k/2)+1)-th of k
         EXPECT_GE(median.cost, ranking.front().cost);
     }
     EXPECT_THROW(medianAssignment({}), std::invalid_argument);

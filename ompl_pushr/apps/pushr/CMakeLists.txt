@@ -10,10 +10,13 @@ add_executable(pushr
     PlanCommand.cpp
     CheckCommand.cpp
     SimulateCommand.cpp
-    RunCommand.cpp)
+    RunCommand.cpp
+    AblationCommand.cpp
+    AblationReport.cpp)
 target_link_libraries(pushr PRIVATE ompl_pushr_io Boost::program_options)
 target_link_libraries(pushr PRIVATE ompl_pushr::pipeline)
 target_link_libraries(pushr PRIVATE ompl_pushr::assignment)
+target_link_libraries(pushr PRIVATE ompl_pushr::ablation)
 target_compile_definitions(pushr PRIVATE
     OMPL_PUSHR_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     OMPL_PUSHR_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ompl_pushr")

@@ -38,6 +38,10 @@ namespace ompl_pushr::cli
     int runSimulate(const std::vector<std::string> &arguments);
     int runRun(const std::vector<std::string> &arguments);
     int runCheck(const std::vector<std::string> &arguments);
+    int runAblation(const std::vector<std::string> &arguments);
+
+    /** \brief A number in 4 significant digits, for messages and figures. */
+    std::string figureText(double value);
 }  // namespace ompl_pushr::cli
 
 #endif

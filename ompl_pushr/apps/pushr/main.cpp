@@ -21,6 +21,7 @@ namespace ompl_pushr::cli
             {"plan", "plan PuSHR on a scenario (assignment + CL-CBS), validate, write JSON/SVG", runPlan},
             {"check", "check a plan file against its scenario, independently of the planner", runCheck},
             {"simulate", "plan, then run Monte-Carlo trials in the pushing simulator", runSimulate},
+            {"ablation", "the paper's ablation study: every algorithm on every scenario, Tables I-III", runAblation},
             {"run", "PuSHR end to end on a scenario (default: bundled S4.a); what `pushr` does", runRun},
         };
         return registered;

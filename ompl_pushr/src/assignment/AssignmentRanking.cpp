@@ -123,6 +123,7 @@ namespace ompl_pushr
     {
         if (ranking.empty())
             throw std::invalid_argument("medianAssignment: empty ranking");
-        return ranking[(ranking.size() - 1) / 2];
+        // Of k assignments the (floor(k/2)+1)-th: the paper's "manual TA" (Sec. V-A).
+        return ranking[ranking.size() / 2];
     }
 }  // namespace ompl_pushr

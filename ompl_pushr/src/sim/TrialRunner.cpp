@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,38 @@ namespace ompl_pushr
         }
     }  // namespace
 
+    namespace
+    {
+        /** The default controller: PuSHR's MPC tracking the robot's plan. */
+        class TrackingController : public TrialController
+        {
+        public:
+            TrackingController(const MPCParameters &parameters, const Environment &environment,
+                               ControlLibraryPtr freeLibrary, ControlLibraryPtr pushLibrary, const Trajectory &plan)
+                : mpc_(parameters, environment, std::move(freeLibrary), std::move(pushLibrary))
+            {
+                mpc_.setPlan(plan);
+            }
+
+            CarControl computeControl(const Simulator &world, std::size_t robot,
+                                      const std::vector<OtherRobotState> &others) override
+            {
+                return mpc_.computeControl(world.carPose(robot), world.time(), others);
+            }
+
+            bool isFinished() const override { return mpc_.isFinished(); }
+
+            double offPlanDistance() const override
+            {
+                const TrackingStatus &status = mpc_.getStatus();
+                return status.state == TrackingState::Tracking ? status.offPlanDistance : 0.0;
+            }
+
+        private:
+            TrackingMPC mpc_;
+        };
+    }  // namespace
+
     TrialRunner::TrialRunner(std::vector<Trajectory> plans, std::vector<Block> blocks, Environment environment,
                              TrialOptions options)
         : plans_(std::move(plans)),
@@ -32,7 +65,32 @@ namespace ompl_pushr
         require(!plans_.empty(), "there are no plans");
         for (std::size_t i = 0; i < plans_.size(); ++i)
             require(!plans_[i].empty(), "the plan of robot " + std::to_string(i) + " is empty");
-        require(options_.actuation.size() <= 1 || options_.actuation.size() == plans_.size(),
+        for (const Trajectory &plan : plans_)
+            starts_.push_back(plan.front().pose);
+        setUp();
+        // Fails early on malformed plans rather than inside a trial.
+        TrackingMPC probe(options_.mpc, environment_, freeLibrary_, pushLibrary_);
+        for (const Trajectory &plan : plans_)
+            probe.setPlan(plan);
+    }
+
+    TrialRunner::TrialRunner(std::vector<Pose2> starts, TrialControllerFactory controllers, std::vector<Block> blocks,
+                             Environment environment, TrialOptions options)
+        : starts_(std::move(starts)),
+          controllerFactory_(std::move(controllers)),
+          blocks_(std::move(blocks)),
+          environment_(std::move(environment)),
+          options_(std::move(options))
+    {
+        require(!starts_.empty(), "there are no robots");
+        require(static_cast<bool>(controllerFactory_), "the controller factory is empty");
+        require(options_.timeLimit > 0.0, "a trial without plans needs a positive timeLimit");
+        setUp();
+    }
+
+    void TrialRunner::setUp()
+    {
+        require(options_.actuation.size() <= 1 || options_.actuation.size() == starts_.size(),
                 "give one actuation error per robot, one for all, or none");
         require(std::isfinite(options_.goalTolerance) && options_.goalTolerance > 0.0,
                 "goalTolerance must be finite and positive");
@@ -48,12 +106,26 @@ namespace ompl_pushr
                                                       [](const Block &a, const Block &b) { return a.size < b.size; })
                                          ->size;
         warnIfPushesCannotHold();
-        freeLibrary_ = TrackingMPC::makeLibrary(options_.mpc, false);
-        pushLibrary_ = TrackingMPC::makeLibrary(options_.mpc, true);
-        // Fails early on malformed plans rather than inside a trial.
-        TrackingMPC probe(options_.mpc, environment_, freeLibrary_, pushLibrary_);
-        for (const Trajectory &plan : plans_)
-            probe.setPlan(plan);
+        if (!controllerFactory_)
+        {
+            freeLibrary_ = TrackingMPC::makeLibrary(options_.mpc, false);
+            pushLibrary_ = TrackingMPC::makeLibrary(options_.mpc, true);
+        }
+    }
+
+    std::vector<std::unique_ptr<TrialController>> TrialRunner::makeControllers() const
+    {
+        std::vector<std::unique_ptr<TrialController>> controllers;
+        for (std::size_t i = 0; i < starts_.size(); ++i)
+        {
+            controllers.push_back(controllerFactory_
+                                      ? controllerFactory_(i)
+                                      : std::make_unique<TrackingController>(options_.mpc, environment_, freeLibrary_,
+                                                                             pushLibrary_, plans_[i]));
+            require(controllers.back() != nullptr,
+                    "the controller factory made no controller for robot " + std::to_string(i));
+        }
+        return controllers;
     }
 
     void TrialRunner::warnIfPushesCannotHold() const
@@ -78,10 +150,7 @@ namespace ompl_pushr
 
     std::vector<Pose2> TrialRunner::planStarts() const
     {
-        std::vector<Pose2> starts;
-        for (const Trajectory &plan : plans_)
-            starts.push_back(plan.front().pose);
-        return starts;
+        return starts_;
     }
 
     double TrialRunner::planEndTime() const
@@ -99,8 +168,8 @@ namespace ompl_pushr
 
     TrialMetrics TrialRunner::run(const std::vector<Pose2> &starts, std::uint64_t seed) const
     {
-        require(starts.size() == plans_.size(), "give one start per plan");
-        const std::size_t robots = plans_.size();
+        require(starts.size() == starts_.size(), "give one start per robot");
+        const std::size_t robots = starts_.size();
 
         Simulator simulator(options_.simulator, seed);
         simulator.setObstacles(environment_);
@@ -110,16 +179,13 @@ namespace ompl_pushr
             const WorkspaceBounds &b = environment_.bounds;
             simulator.setArena({b.minX - margin, b.minY - margin, b.maxX + margin, b.maxY + margin});
         }
-        std::vector<TrackingMPC> controllers;
-        controllers.reserve(robots);
+        std::vector<std::unique_ptr<TrialController>> controllers = makeControllers();
         for (std::size_t i = 0; i < robots; ++i)
         {
             const ActuationError error = options_.actuation.empty()       ? ActuationError{}
                                          : options_.actuation.size() == 1 ? options_.actuation.front()
                                                                           : options_.actuation[i];
             simulator.addCar(starts[i], error);
-            controllers.emplace_back(options_.mpc, environment_, freeLibrary_, pushLibrary_);
-            controllers.back().setPlan(plans_[i]);
         }
         for (const Block &block : blocks_)
             simulator.addBlock(block.start, block.size);
@@ -171,11 +237,10 @@ namespace ompl_pushr
             allFinished = true;
             for (std::size_t i = 0; i < robots; ++i)
             {
-                commands[i] = controllers[i].computeControl(simulator.carPose(i), simulator.time(), others[i]);
-                const TrackingStatus &status = controllers[i].getStatus();
-                if (status.state == TrackingState::Tracking)
-                    metrics.maxOffPlanDistance[i] = std::max(metrics.maxOffPlanDistance[i], status.offPlanDistance);
-                allFinished = allFinished && controllers[i].isFinished();
+                commands[i] = controllers[i]->computeControl(simulator, i, others[i]);
+                metrics.maxOffPlanDistance[i] =
+                    std::max(metrics.maxOffPlanDistance[i], controllers[i]->offPlanDistance());
+                allFinished = allFinished && controllers[i]->isFinished();
             }
             // Done once every robot has finished and no delayed command still moves a car.
             bool stillMoving = false;

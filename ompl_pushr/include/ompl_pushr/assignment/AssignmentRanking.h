@@ -29,8 +29,9 @@ namespace ompl_pushr
     std::vector<RankedAssignment> rankAssignments(const Scenario &scenario, const AssignmentOptions &options = {},
                                                   std::size_t maxAssignments = 1000000);
 
-    /** \brief The assignment ranked at the median, ranking[(size - 1) / 2] (the lower median for an
-        even count): the paper's "manual TA". Throws std::invalid_argument for an empty ranking. */
+    /** \brief The assignment ranked at the median: of the k assignments (cheapest first, ties in file
+        order) the (floor(k/2)+1)-th, ranking[k / 2] (the upper median for an even count): the paper's
+        "manual TA" (Sec. V-A). Throws std::invalid_argument for an empty ranking. */
     const RankedAssignment &medianAssignment(const std::vector<RankedAssignment> &ranking);
 }  // namespace ompl_pushr
 

@@ -14,6 +14,7 @@
 #include "ompl_pushr/plan/Trajectory.h"
 #include "ompl_pushr/scenario/Scenario.h"
 #include "ompl_pushr/sim/Simulator.h"
+#include "ompl_pushr/sim/TrialController.h"
 #include "ompl_pushr/validity/Environment.h"
 
 namespace ompl_pushr
@@ -106,6 +107,13 @@ namespace ompl_pushr
         TrialRunner(std::vector<Trajectory> plans, std::vector<Block> blocks, Environment environment,
                     TrialOptions options = {});
 
+        /** \brief Robots without plans, each driven by the controller \e controllers makes for it, from
+            \e starts (one per robot); the trial ends at options.timeLimit, which must be positive. The
+            world, the physics, the contacts and the metrics are those of the plan-tracking trials. Throws
+            std::invalid_argument on unusable input. */
+        TrialRunner(std::vector<Pose2> starts, TrialControllerFactory controllers, std::vector<Block> blocks,
+                    Environment environment, TrialOptions options);
+
         /** \brief A trial from the plans' own start poses. */
         TrialMetrics run(std::uint64_t seed = 0) const;
 
@@ -116,10 +124,10 @@ namespace ompl_pushr
         const TrialOptions &getOptions() const { return options_; }
         const std::vector<Trajectory> &getPlans() const { return plans_; }
 
-        /** \brief The plans' start poses. */
+        /** \brief The plans' start poses (the given starts without plans). */
         std::vector<Pose2> planStarts() const;
 
-        /** \brief The latest time of any plan's last point, s. */
+        /** \brief The latest time of any plan's last point, s (0 without plans). */
         double planEndTime() const;
 
     private:
@@ -127,7 +135,15 @@ namespace ompl_pushr
             limit (the MPC itself never commands beyond it): such trials lose blocks by construction. */
         void warnIfPushesCannotHold() const;
 
+        /** \brief Checks the options and sets the physics, the MPC's block size and the libraries. */
+        void setUp();
+
+        /** \brief The controllers of one trial: the factory's, or one TrackingMPC per plan. */
+        std::vector<std::unique_ptr<TrialController>> makeControllers() const;
+
         std::vector<Trajectory> plans_;
+        std::vector<Pose2> starts_;
+        TrialControllerFactory controllerFactory_;
         std::vector<Block> blocks_;
         Environment environment_;
         TrialOptions options_;
