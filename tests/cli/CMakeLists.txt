@@ -14,3 +14,5 @@ ompl_pushr_add_test(assign_cli_test SOURCES assign_cli_test.cpp DEPENDS nlohmann
 add_dependencies(assign_cli_test pushr)
 ompl_pushr_add_test(check_cli_test SOURCES check_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(check_cli_test pushr)
+ompl_pushr_add_test(ablation_cli_test SOURCES ablation_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(ablation_cli_test pushr)

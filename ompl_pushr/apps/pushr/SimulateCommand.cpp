@@ -9,6 +9,8 @@
 
 #include "Commands.h"
 #include "PipelineSupport.h"
+#include "ompl_pushr/ablation/AblationStudy.h"
+#include "ompl_pushr/ablation/AlgorithmRegistry.h"
 #include "ompl_pushr/io/ScenarioLoader.h"
 
 namespace ompl_pushr::cli
@@ -26,6 +28,63 @@ namespace ompl_pushr::cli
             std::ostringstream out;
             out << std::fixed << std::setprecision(2) << mean << " ± " << deviation << " " << unit;
             return out.str();
+        }
+
+        /** `pushr simulate --algorithm NAME`: the ablation study's cell of one algorithm on one scenario
+            (the same trials, seeds and figures as `pushr ablation` with the same seed). */
+        int simulateAlgorithm(const AblationAlgorithmPtr &algorithm, const Scenario &scenario,
+                              const PipelineInvocation &invocation, const MonteCarloOptions &trials,
+                              const ActuationError &actuation)
+        {
+            AblationOptions options;
+            options.trials = trials.trials;
+            options.seed = trials.seed;
+            options.jobs = trials.jobs;
+            options.perturbRadius = trials.perturbRadius;
+            options.context.planner = invocation.parameters;
+            options.context.planner.useGivenAssignment = false;  // the algorithm chooses its assignment
+            options.context.trial.actuation = {actuation};
+            options.context.plans = std::make_shared<PlanCache>();
+            std::cerr << "pushr simulate: " << algorithm->label() << " (" << algorithm->description() << ") on "
+                      << scenario.name << "...\n";
+            const AblationRun run = runAblation({scenario}, {algorithm}, options);
+            const PreparedAlgorithm &prepared = run.prepared.at({scenario.name, algorithm->name()});
+            if (!prepared.runner)
+                return reportPlanFailure("pushr simulate", scenario, prepared.failure, invocation.json,
+                                         {{"command", "simulate"},
+                                          {"scenario", scenario.name},
+                                          {"algorithm", algorithm->name()},
+                                          {"message", prepared.failure}});
+            const AblationCell cell = summarizeAblation(run.trials, {scenario.name}, {algorithm->name()}).front();
+            const MonteCarloSummary &summary = cell.summary;
+            if (invocation.json)
+            {
+                nlohmann::json result = trialSummaryJson(summary);
+                result["command"] = "simulate";
+                result["scenario"] = scenario.name;
+                result["algorithm"] = algorithm->name();
+                result["seed"] = options.seed;
+                result["perturb_m"] = options.perturbRadius;
+                result["crashes"] = cell.crashes;
+                result["plan"] = prepared.plan ? planSummaryJson(scenario, *prepared.plan) : nlohmann::json(nullptr);
+                std::cout << result.dump(2) << "\n";
+                return static_cast<int>(kExitOk);
+            }
+            std::cout << std::fixed << std::setprecision(3) << algorithm->label() << " on " << scenario.name << ": "
+                      << scenario.robotCount() << " robots, " << scenario.blockCount() << " blocks; "
+                      << (prepared.plan ? "plan makespan " + figureText(prepared.plan->makespan) + " s"
+                                        : std::string("no global plan"))
+                      << "\n"
+                      << summary.trials << " trials (start perturbation " << options.perturbRadius << " m, seed "
+                      << options.seed << "):\n"
+                      << "  success rate   " << summary.successRate << " (" << summary.successes << "/"
+                      << summary.trials << "; " << summary.collisions << " collisions, " << summary.timeouts
+                      << " timeouts, " << cell.crashes << " crashes)\n"
+                      << "  makespan       "
+                      << meanStd(summary.makespanMean, summary.makespanStd, "s", summary, scenario) << "\n"
+                      << "  min distance   "
+                      << meanStd(summary.minDistanceMean, summary.minDistanceStd, "m", summary, scenario) << "\n";
+            return static_cast<int>(kExitOk);
         }
     }  // namespace
 
@@ -53,6 +112,11 @@ namespace ompl_pushr::cli
                     "actuation error: delay, control periods");
         line.output("svg", OutputKind::File, "draw the plan and the executed trial 1 as SVG", Presence::Optional);
         line.flag("json", "print one JSON object instead of the summary");
+        const AlgorithmRegistry registry = AlgorithmRegistry::standard();
+        std::string algorithm;
+        line.choice("algorithm", &algorithm, registry.names(),
+                    "run one algorithm of the ablation study (pushr, gp-ca, gp, ta-lc, lc) as `pushr ablation` does, "
+                    "with its own assignment (--assignment is ignored); without it, PuSHR's plan is simulated");
         return runPipelineCommand(
             line, arguments, ScenarioArgument::Required,
             [&](const PipelineInvocation &invocation)
@@ -61,6 +125,12 @@ namespace ompl_pushr::cli
                 options.keepResults = false;  // memory independent of --trials
                 const Scenario scenario = invocation.loadScenario(*line.text("scenario"));
                 const std::optional<std::string> svgPath = line.text("svg");
+                if (!algorithm.empty())
+                {
+                    if (svgPath)
+                        throw boost::program_options::error("--svg is not available with --algorithm");
+                    return simulateAlgorithm(registry.find(algorithm), scenario, invocation, options, actuation);
+                }
 
                 std::cerr << "pushr simulate: planning " << scenario.name << "...\n";
                 const Plan plan = PushrPlanner(invocation.parameters).plan(scenario, invocation.deadline);

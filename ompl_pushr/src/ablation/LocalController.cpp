@@ -157,6 +157,18 @@ namespace ompl_pushr
     CarControl LocalController::computeControl(const Simulator &world, std::size_t robot,
                                                const std::vector<OtherRobotState> &others)
     {
+        const CarControl control = chooseControl(world, robot, others);
+        lastTime_ = world.time();
+        if (control.speed != 0.0)
+            stillSince_ = -1.0;
+        else if (stillSince_ < 0.0)
+            stillSince_ = lastTime_;
+        return control;
+    }
+
+    CarControl LocalController::chooseControl(const Simulator &world, std::size_t robot,
+                                              const std::vector<OtherRobotState> &others)
+    {
         const Pose2 &pose = world.carPose(robot);
         updatePhase(world, pose);
         if (phase_ == LocalPhase::Done)
@@ -168,7 +180,7 @@ namespace ompl_pushr
         const double collisionWeight =
             parameters_.collisionWeight * (1.0 + parameters_.yieldFactor * static_cast<double>(robot));
         CarControl best;
-        double bestCost = score(world, pose, best, others, collisionWeight);
+        double bestCost = score(world, pose, best, others, collisionWeight, INFINITY);
         const unsigned samples = parameters_.steeringSamples;
         std::vector<double> speeds;
         for (double fraction : parameters_.speedFractions)
@@ -182,7 +194,8 @@ namespace ompl_pushr
                     samples == 1 ? 0.0
                                  : -limit + 2.0 * limit * static_cast<double>(k) / static_cast<double>(samples - 1);
                 const CarControl control{speed, steering};
-                const double cost = score(world, pose, control, others, collisionWeight) +
+                const double cost = score(world, pose, control, others, collisionWeight,
+                                          bestCost - (speed < 0.0 ? parameters_.reverseWeight : 0.0)) +
                                     (speed < 0.0 ? parameters_.reverseWeight : 0.0);
                 if (cost < bestCost)
                 {
@@ -194,7 +207,8 @@ namespace ompl_pushr
     }
 
     double LocalController::score(const Simulator &world, const Pose2 &pose, const CarControl &control,
-                                  const std::vector<OtherRobotState> &others, double collisionWeight) const
+                                  const std::vector<OtherRobotState> &others, double collisionWeight,
+                                  double bound) const
     {
         const LocalControllerParameters &p = parameters_;
         const bool pushing = phase_ == LocalPhase::Push;
@@ -222,6 +236,9 @@ namespace ompl_pushr
             if (control.speed == 0.0)
                 break;
         }
+        // The collision term is never negative: an arc whose progress alone loses needs no prediction.
+        if (progress >= bound)
+            return progress;
         const double ttc = timeToCollision(world, pose, control, others);
         const double collision =
             ttc < p.maxTimeToCollision

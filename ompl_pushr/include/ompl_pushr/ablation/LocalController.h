@@ -23,7 +23,7 @@ namespace ompl_pushr
         double freeSteeringLimit{0.4};   ///< rad, when not pushing (the original's 0.4)
         double goalHorizon{1.0};         ///< s, over which progress to the goal is scored
         double maxTimeToCollision{1.5};  ///< s, max_ttc: later collisions cost nothing
-        double predictionStep{0.05};     ///< s, time step of the arc and collision predictions
+        double predictionStep{0.1};      ///< s, time step of the arc and collision predictions
         double robotRadius{0.25};        ///< m, a robot's disc about its body centre
         double safetyRadius{0.1};        ///< m, added to the sum of two robots' radii
         double collisionWeight{0.5};     ///< cost of a collision 1 s ahead (k / ttc - k / max_ttc), metres
@@ -45,6 +45,9 @@ namespace ompl_pushr
         /** \brief Robot k weighs collisions (1 + yieldFactor k) times: a fixed order of courtesy that
             breaks the symmetric standoffs of identical reciprocal controllers (0: none). */
         double yieldFactor{1.0};
+        /** \brief A robot that has stood still this long counts as finished (it has given up) until it moves
+            again: once every robot stands still the trial is at a fixed point and ends. */
+        double stallTime{3.0};
         double contactTolerance{0.03};  ///< m, the block counts as on the bumper
         double lostDistance{0.1};       ///< m, a block this far from the bumper is re-approached
         double goalTolerance{0.02};     ///< m, a block this close to its goal is delivered
@@ -97,7 +100,11 @@ namespace ompl_pushr
         CarControl computeControl(const Simulator &world, std::size_t robot,
                                   const std::vector<OtherRobotState> &others) override;
 
-        bool isFinished() const override { return phase_ == LocalPhase::Done; }
+        /** \brief Every block delivered, or standing still for stallTime (isStalled()). */
+        bool isFinished() const override { return phase_ == LocalPhase::Done || isStalled(); }
+
+        /** \brief Whether the robot has commanded no motion for stallTime seconds. */
+        bool isStalled() const { return stillSince_ >= 0.0 && lastTime_ - stillSince_ >= parameters_.stallTime; }
 
         LocalPhase phase() const { return phase_; }
 
@@ -110,9 +117,13 @@ namespace ompl_pushr
         /** \brief Moves through the phases on what the robot sees. */
         void updatePhase(const Simulator &world, const Pose2 &pose);
 
-        /** \brief The cost of holding \e control, from \e pose. */
+        /** \brief The control of this period (computeControl() without the stall bookkeeping). */
+        CarControl chooseControl(const Simulator &world, std::size_t robot, const std::vector<OtherRobotState> &others);
+
+        /** \brief The cost of holding \e control, from \e pose; any value >= \e bound once it is known to
+            reach it. */
         double score(const Simulator &world, const Pose2 &pose, const CarControl &control,
-                     const std::vector<OtherRobotState> &others, double collisionWeight) const;
+                     const std::vector<OtherRobotState> &others, double collisionWeight, double bound) const;
 
         /** \brief Offset of \e pose from the current block's pushing axis: along it from the approach pose
             (negative = behind) and across it (m). */
@@ -134,6 +145,8 @@ namespace ompl_pushr
         Pose2 approach_;            ///< the current block's approach pose (its pushing axis)
         Pose2 releaseStart_;        ///< where the release began
         double pushSteering_{0.0};  ///< the stable-set limit of the current block
+        double stillSince_{-1.0};   ///< when the robot last began to stand still (-1: it moves)
+        double lastTime_{0.0};      ///< time of the last computeControl()
     };
 }  // namespace ompl_pushr
 
