@@ -12,6 +12,9 @@ packages=(
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libyaml-cpp-dev nlohmann-json3-dev
     libgtest-dev
+    # Slurm and munge: scripts/slurm/ablation.sbatch and its private one-node cluster test (tests/slurm).
+    slurm-wlm
+    munge
 )
 
 if [[ "${1:-}" == "--no-install" ]]; then
