@@ -37,7 +37,7 @@ if [[ -n "${SLURM_ARRAY_TASK_ID:-}" ]]; then
 fi
 
 if [[ $# -lt 2 ]]; then
-    sed -n '2,/^set -euo/p' "$0" | sed -n 's/^# \{0,1\}//p' >&2
+    sed -n '2,/^set -euo/p' "$0" | grep -v '^#SBATCH' | sed -n 's/^# \{0,1\}//p' >&2
     exit 2
 fi
 scenarios=$(realpath "$1")
