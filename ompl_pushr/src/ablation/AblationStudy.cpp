@@ -78,6 +78,10 @@ namespace ompl_pushr
                     trial.worstBlockError = std::max(trial.worstBlockError, error);
                 if (metrics.failingContact)
                     trial.message = std::string(toString(metrics.failingContact->kind)) + " contact";
+                else if (metrics.timeout)
+                    trial.message = "time limit";
+                else if (!metrics.success)
+                    trial.message = "blocks not delivered; the robots came to rest";
             }
             catch (const std::exception &e)
             {
