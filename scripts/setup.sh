@@ -16,6 +16,9 @@ packages=(
     ompl-demos
     python3-matplotlib
     doxygen
+    # Slurm and munge: scripts/slurm/ablation.sbatch and its private one-node cluster test (tests/slurm).
+    slurm-wlm
+    munge
 )
 
 if [[ "${1:-}" == "--no-install" ]]; then
