@@ -12,6 +12,11 @@ packages=(
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libyaml-cpp-dev nlohmann-json3-dev
     libgtest-dev
+    # ROS 1 for hw_bridge's nodes and their tests (without them the bridge library builds alone): roscpp and the
+    # messages, gencpp (with Debian's python3-genmsg and std_msgs' .msg files) for ackermann_msgs, and rosmaster.
+    libroscpp-dev libgeometry-msgs-dev libstd-msgs-dev libros-rosgraph-msgs-dev
+    python3-gencpp python3-genmsg ros-std-msgs
+    ros-core
 )
 
 if [[ "${1:-}" == "--no-install" ]]; then
