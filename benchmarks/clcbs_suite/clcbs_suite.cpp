@@ -484,9 +484,9 @@ int main(int argc, char **argv)
         "jobs,j", cli::number(&settings.jobs, cli::Range<unsigned>::between(1, limits::kMaxJobs)),
         "instances run in parallel")("planner", cli::choice(&settings.planner, {"clcbs", "pp"}), "clcbs or pp")(
         "batch", cli::number(&settings.batch, cli::Range<unsigned>::between(0, limits::kMaxRobots)),
-        "CL-CBS batch size (0 = all agents jointly)")(
-        "format", cli::choice(&settings.format, {"auto", "clcbs", "csdo"}),
-        "instance convention passed to pushr clcbs: auto, clcbs or csdo")(
+        "CL-CBS batch size (0 = all agents jointly)")("format",
+                                                      cli::choice(&settings.format, {"auto", "clcbs", "csdo"}),
+                                                      "instance convention passed to pushr clcbs: auto, clcbs or csdo")(
         "filter", po::value<std::string>(&settings.filter),
         "regular expression searched in the path relative to FOLDER, e.g. '_ex[0-2]\\.yaml$'")(
         "csv", po::value<std::string>(&settings.csv), "write one row per instance to this CSV file")(

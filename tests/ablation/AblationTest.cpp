@@ -151,7 +151,7 @@ TEST(LocalController, PushesOnlyInsideTheStableSet)
     bool pushed = false;
     for (int step = 0; step < 1200 && !controller.isFinished(); ++step)
     {
-        const CarControl control = controller.computeControl(world, 0, {});
+        const CarControl control = controller.computeControl(world, 0, world.time(), {});
         if (controller.phase() == LocalPhase::Push)
         {
             pushed = true;
