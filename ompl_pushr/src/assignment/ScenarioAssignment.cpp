@@ -17,6 +17,21 @@ namespace ompl_pushr
         }
         auto grid = std::make_shared<GridMap>(GridMap::covering(scenario.bounds, cellSize));
         grid->blockObstacles(scenario.boxObstacles, scenario.circleObstacles);
+        // A valid scenario's robot starts, block starts and goals are free under the exact footprints; a cell
+        // that an obstacle merely grazes must not make a task impossible on the coarse grid.
+        const auto keepFree = [&grid](const Pose2 &pose)
+        {
+            const GridCell cell = grid->cellOf(pose.x, pose.y);
+            if (grid->contains(cell))
+                grid->setBlocked(cell, false);
+        };
+        for (const Robot &robot : scenario.robots)
+            keepFree(robot.start);
+        for (const Block &block : scenario.blocks)
+        {
+            keepFree(block.start);
+            keepFree(block.goal);
+        }
         return grid;
     }
 

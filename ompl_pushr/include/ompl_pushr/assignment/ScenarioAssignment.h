@@ -54,7 +54,8 @@ namespace ompl_pushr
     };
 
     /** \brief The grid task assignment runs on for a scenario: the workspace bounds covered by cells
-        of \e cellSize metres (0 = 1 / scale), the static obstacles blocked. */
+        of \e cellSize metres (0 = 1 / scale), the static obstacles blocked except the cells of the robots'
+        starts and the blocks' starts and goals (those poses are free in a valid scenario). */
     std::shared_ptr<GridMap> scenarioGrid(const Scenario &scenario, double cellSize = 0.0);
 
     /** \brief PuSHR's task assignment (paper Sec. IV-B, docs/original-pushr.md §1.4): robots and blocks are
