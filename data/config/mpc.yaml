@@ -18,6 +18,7 @@ push_steering_limit: 0.38    # rad: the servo's range; never above the physics' 
 
 # Reference
 look_ahead_distance: 0.6     # m, d_thr
+push_steering_lead: 0.15     # m before the plan's push where the push-limited steering takes over
 progress_window: 1.0         # m of plan searched for the next progress point
 sample_spacing: 0.02         # m between the samples the plan is resampled into
 cross_track_model: path      # path | reference_line (the original's line through the reference point)

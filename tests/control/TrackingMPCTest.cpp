@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include <ompl/util/Console.h>
@@ -288,14 +289,43 @@ TEST_F(TrackingMPCTest, UsesThePushLibraryWhilePushing)
     EXPECT_NEAR(MPCParameters{}.pushSteering(), 0.17, 1e-12);
     EXPECT_LT(result.finalError, 0.03);
 
-    // The approach just before a push already keeps to the push limit (the bumper meets the block there).
+    // The approach keeps its full steering until the push is pushSteeringLead (0.15 m) away: the bumper meets
+    // the block only where the push begins. Steps of 0.2 m: point 3 is 0.2 m before the push, point 4 begins it.
     const Trajectory approachThenPush =
         makePlan({0.0, 0.0, 0.0}, repeat(forward(0.3), 4) + repeat(forward(0.0, Phase::Push), 6));
     mpc.setPlan(approachThenPush);
     mpc.computeControl(approachThenPush.front().pose, 0.0, {});
     EXPECT_FALSE(mpc.getStatus().pushing);
-    mpc.computeControl(approachThenPush[2].pose, approachThenPush[2].time, {});
+    mpc.computeControl(approachThenPush[3].pose, approachThenPush[3].time, {});
+    EXPECT_FALSE(mpc.getStatus().pushing);
+    mpc.computeControl(approachThenPush[4].pose, approachThenPush[4].time, {});
     EXPECT_TRUE(mpc.getStatus().pushing);
+}
+
+TEST_F(TrackingMPCTest, MeetsTheBlockSquarelyAfterAShortFinalStraight)
+{
+    // A 0.4 m arc at 0.3 rad, 0.1 m of straight, then the push: with the push steering in force 0.6 m ahead
+    // (the look-ahead) the car could not finish the arc and met its block 0.17 rad askew, losing it.
+    const Trajectory plan = makePlan({0.0, 0.0, 0.0},
+                                     repeat(forward(0.3), 4) + repeat(forward(0.0), 1) +
+                                         repeat(forward(0.0, Phase::Push), 6),
+                                     0.25);
+    std::size_t pushStart = 0;
+    while (plan[pushStart].phase != Phase::Push)
+        ++pushStart;
+    const Pose2 contact = plan[pushStart].pose;
+    TrackingMPC mpc({}, openWorkspace());
+    const LoopResult result = runLoop(mpc, plan, plan.front().pose, plan.back().time + 3.0);
+    // The pose where the car passes the push's start line.
+    double headingError = std::numeric_limits<double>::infinity();
+    for (const Pose2 &pose : result.poses)
+        if ((pose.x - contact.x) * std::cos(contact.yaw) + (pose.y - contact.y) * std::sin(contact.yaw) >= 0.0)
+        {
+            headingError = std::fabs(angleDifference(pose.yaw, contact.yaw));
+            break;
+        }
+    EXPECT_LT(headingError, 0.03);
+    EXPECT_LT(result.finalError, 0.03);
 }
 
 TEST_F(TrackingMPCTest, SteeringAuthorityBeyondThePlanLetsAPushArcBeReachedFromInside)

@@ -93,6 +93,7 @@ namespace ompl_pushr
 
         check.positive(lookAheadDistance, "look_ahead_distance");
         check.positive(progressWindow, "progress_window");
+        check.nonNegative(pushSteeringLead, "push_steering_lead");
         check.require(std::isfinite(sampleSpacing) && sampleSpacing > 0.0 && sampleSpacing <= 0.5, "sample_spacing",
                       "must lie in (0, 0.5] m", sampleSpacing);
 

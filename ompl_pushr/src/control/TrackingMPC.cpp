@@ -192,15 +192,23 @@ namespace ompl_pushr
         const int gear = run.gear;
         const double runEnd = path_.sample(run.last).arcLength;
 
-        // Reference point, and the phase in force: pushing if the plan pushes anywhere up to it.
+        // Reference point. The carrying footprint is in force if the plan pushes anywhere up to it, the push
+        // steering only once the push is pushSteeringLead away.
         const double referenceArc = std::min(progressSample.arcLength + parameters_.lookAheadDistance, runEnd);
         const std::size_t referenceIndex = path_.sampleAtArcLength(referenceArc, progress_, run.last);
         const ReferencePath::Sample &reference = path_.sample(referenceIndex);
+        const double leadArc =
+            progressSample.arcLength + std::min(parameters_.pushSteeringLead, parameters_.lookAheadDistance);
+        bool pushAhead = false;
         bool pushing = false;
-        for (std::size_t i = progress_; i <= referenceIndex && !pushing; ++i)
-            pushing = path_.sample(i).phase == Phase::Push;
+        for (std::size_t i = progress_; i <= referenceIndex && !pushAhead; ++i)
+            if (path_.sample(i).phase == Phase::Push)
+            {
+                pushAhead = true;
+                pushing = path_.sample(i).arcLength <= leadArc + 1e-9;
+            }
         const ControlLibrary &library = pushing ? *pushLibrary_ : *freeLibrary_;
-        const Footprint footprint = parameters_.footprint(pushing);
+        const Footprint footprint = parameters_.footprint(pushAhead);
 
         // The rollouts reach at most v N dt; beyond that (and the reference) the plan is irrelevant.
         const double reach = std::max(parameters_.lookAheadDistance, parameters_.speed * steps * dt);

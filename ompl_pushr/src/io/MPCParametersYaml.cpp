@@ -114,6 +114,7 @@ namespace ompl_pushr
                 real("free_steering_limit", &MPCParameters::freeSteeringLimit);
                 real("push_steering_limit", &MPCParameters::pushSteeringLimit);
                 real("look_ahead_distance", &MPCParameters::lookAheadDistance);
+                real("push_steering_lead", &MPCParameters::pushSteeringLead);
                 real("progress_window", &MPCParameters::progressWindow);
                 real("sample_spacing", &MPCParameters::sampleSpacing);
                 t["cross_track_model"] = [](const Reader &r, const YAML::Node &n, const std::string &k,
@@ -200,6 +201,7 @@ namespace ompl_pushr
         line("free_steering_limit", formatNumber(p.freeSteeringLimit));
         line("push_steering_limit", formatNumber(p.pushSteeringLimit));
         line("look_ahead_distance", formatNumber(p.lookAheadDistance));
+        line("push_steering_lead", formatNumber(p.pushSteeringLead));
         line("progress_window", formatNumber(p.progressWindow));
         line("sample_spacing", formatNumber(p.sampleSpacing));
         line("cross_track_model", toString(p.crossTrackModel));

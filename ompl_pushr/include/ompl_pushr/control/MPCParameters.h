@@ -88,6 +88,11 @@ namespace ompl_pushr
             plan; clipped at gear changes and at the goal). The plan up to it is what the rollouts are
             scored against. */
         double lookAheadDistance{0.6};
+        /** \brief The push library (steering within the stable-pushing limit) takes over this far before the
+            plan's push begins, metres. The block touches the bumper only where the push begins; before that the
+            car needs its full steering to finish the approach curve, and a push-limited car entering a short
+            final straight meets its block askew and loses it. */
+        double pushSteeringLead{0.15};
         /** \brief Arc length searched ahead of the current progress point for the next one, metres. */
         double progressWindow{1.0};
         /** \brief Spacing of the samples the plan is resampled into, metres. */
