@@ -3,5 +3,5 @@ ompl_pushr_add_test(pipeline_tests
         pipeline_test.cpp
         generalisation_test.cpp
     DEPENDS
-        ompl_pushr::pipeline ompl_pushr::io
+        ompl_pushr::pipeline ompl_pushr::io ompl_pushr::scenario
     LABELS pipeline)

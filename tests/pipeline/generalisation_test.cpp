@@ -13,6 +13,7 @@
 #include "ompl_pushr/pipeline/PushrPlanner.h"
 #include "ompl_pushr/pipeline/ScenarioFeasibility.h"
 #include "ompl_pushr/plan/PlanChecker.h"
+#include "ompl_pushr/scenario/ScenarioGenerator.h"
 #include "ompl_pushr/validity/Collision2D.h"
 #include "support/TestData.h"
 
@@ -127,6 +128,36 @@ TEST(PushrPlanner, ScaleFourPlansAtTheCoarseStep)
     expectCheckedPlan(scenario, plan);
     for (const PlanSegment &segment : plan.segments)
         EXPECT_DOUBLE_EQ(segment.problem.stepDuration, 0.5);
+}
+
+TEST(PushrPlanner, PushesThatExcludeEachOtherAreSplitIntoRounds)
+{
+    // Generated scenario 161 of seed 10: two cars, three blocks in 4.5 x 6 m with an obstacle. ECBS-TA gives
+    // round 1 two pushes whose approaches exclude each other (whichever car parks first blocks the other; the
+    // joint search branches past 30 s): the round is split, one push after the other.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const Scenario scenario = ScenarioGenerator().generate(10, 161);
+    ASSERT_EQ(scenario.robotCount(), 2u);
+    ASSERT_EQ(scenario.blockCount(), 3u);
+    const Plan plan = PushrPlanner().plan(scenario);
+    expectCheckedPlan(scenario, plan);
+    ASSERT_EQ(plan.rounds.size(), 3u);
+    for (const std::vector<int> &round : plan.rounds)
+        EXPECT_EQ(std::count_if(round.begin(), round.end(), [](int block) { return block >= 0; }), 1);
+}
+
+TEST(PushrPlanner, ALongJointSearchFallsBackOnPrioritizedPlanning)
+{
+    // Generated scenario 152 of seed 10: three cars in a 3 x 8 m corridor. CL-CBS finds no joint approach in
+    // its first try; the robots planned one after the other do.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const Scenario scenario = ScenarioGenerator().generate(10, 152);
+    PushrPlannerParameters parameters;
+    parameters.firstJointSearchLimit = 1.0;
+    const Plan plan = PushrPlanner(parameters).plan(scenario);
+    expectCheckedPlan(scenario, plan);
+    EXPECT_TRUE(std::any_of(plan.segments.begin(), plan.segments.end(),
+                            [](const PlanSegment &segment) { return segment.planner == "prioritized"; }));
 }
 
 TEST(ScenarioFeasibility, OverlappingGoalsAreNamed)

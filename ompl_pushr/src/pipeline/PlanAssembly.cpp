@@ -63,6 +63,20 @@ namespace ompl_pushr
             plan_.trajectories[i].push_back({0.0, robotPoses_[i], Direction::Stopped, Phase::Wait});
     }
 
+    PlanAssembly::Checkpoint PlanAssembly::checkpoint() const
+    {
+        return {plan_.trajectories, plan_.segments, robotPoses_, blockPoses_, clock_};
+    }
+
+    void PlanAssembly::restore(Checkpoint checkpoint)
+    {
+        plan_.trajectories = std::move(checkpoint.trajectories);
+        plan_.segments = std::move(checkpoint.segments);
+        robotPoses_ = std::move(checkpoint.robotPoses);
+        blockPoses_ = std::move(checkpoint.blockPoses);
+        clock_ = checkpoint.clock;
+    }
+
     void PlanAssembly::append(SegmentRequest request, SegmentResult result)
     {
         for (std::size_t i = 0; i < result.trajectories.size(); ++i)

@@ -110,6 +110,26 @@ namespace ompl_pushr
 
     PushrPlanner::PushrPlanner(PushrPlannerParameters parameters) : parameters_(std::move(parameters)) {}
 
+    namespace
+    {
+        std::size_t tasksIn(const std::vector<int> &round)
+        {
+            return static_cast<std::size_t>(std::count_if(round.begin(), round.end(), [](int b) { return b >= 0; }));
+        }
+
+        /** Moves the second half of round \e r's pushes (in robot order) to a new round right after it. */
+        void splitRound(std::vector<std::vector<int>> &rounds, std::size_t r)
+        {
+            std::vector<int> later(rounds[r].size(), -1);
+            std::size_t kept = 0;
+            const std::size_t keep = (tasksIn(rounds[r]) + 1) / 2;
+            for (std::size_t i = 0; i < rounds[r].size(); ++i)
+                if (rounds[r][i] >= 0 && kept++ >= keep)
+                    std::swap(later[i], rounds[r][i]);
+            rounds.insert(rounds.begin() + static_cast<std::ptrdiff_t>(r) + 1, std::move(later));
+        }
+    }  // namespace
+
     Plan PushrPlanner::plan(const Scenario &scenario) const
     {
         return plan(scenario, ob::plannerNonTerminatingCondition());
@@ -195,8 +215,22 @@ namespace ompl_pushr
         {
             PlanningStatus status = PlanningStatus::Infeasible;
             std::string message;
-            if (!rounds.plan(r, plan.blocksOfRobot, plan.rounds[r], delivered, assembly, total, status, message))
-                return finish(status, message);
+            const bool splittable = tasksIn(plan.rounds[r]) > 1;
+            const ob::PlannerTerminationCondition attempt =
+                splittable ? ob::plannerOrTerminationCondition(total, timeLimitCondition(parameters_.roundAttemptLimit))
+                           : total;
+            PlanAssembly::Checkpoint checkpoint = assembly.checkpoint();
+            if (!rounds.plan(r, plan.blocksOfRobot, plan.rounds[r], delivered, assembly, attempt, status, message))
+            {
+                if (!splittable || total.eval())
+                    return finish(status, message);
+                OMPL_INFORM("%s: %s: round %u: %s; splitting the round", name_.c_str(), scenario.name.c_str(), r + 1,
+                            message.c_str());
+                assembly.restore(std::move(checkpoint));
+                splitRound(plan.rounds, r);
+                --r;
+                continue;
+            }
             for (int block : plan.rounds[r])
                 if (block >= 0)
                     delivered[block] = true;

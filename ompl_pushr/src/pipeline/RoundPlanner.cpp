@@ -192,14 +192,14 @@ namespace ompl_pushr
         {
             const ob::PlannerTerminationCondition segmentPtc =
                 ob::plannerOrTerminationCondition(context.ptc, timeLimitCondition(parameters_.segmentTimeLimit));
-            result = planSegmentWithCLCBS(request, segmentPtc);
+            result = search(request, segmentPtc);
             // A world made impossible by waiting robots: send every idle one out of the way and try again.
             if (result.status == PlanningStatus::Infeasible && !context.ptc.eval() &&
                 parking_.assign(request, context.idle(), reservedPlaces(context), true) > 0)
             {
                 OMPL_INFORM("%s: %s: %s; trying again with the idle robots parked elsewhere", name_.c_str(),
                             label.c_str(), result.message.c_str());
-                result = planSegmentWithCLCBS(request, segmentPtc);
+                result = search(request, segmentPtc);
             }
             if (result.status != PlanningStatus::Solved)
             {
@@ -213,6 +213,34 @@ namespace ompl_pushr
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
         context.assembly.append(std::move(request), std::move(result));
         return true;
+    }
+
+    SegmentResult RoundPlanner::search(const SegmentRequest &request, const ob::PlannerTerminationCondition &ptc) const
+    {
+        const SegmentResult joint = planSegmentWithCLCBS(
+            request, ob::plannerOrTerminationCondition(ptc, timeLimitCondition(parameters_.firstJointSearchLimit)));
+        if (joint.status != PlanningStatus::Timeout || ptc.eval())
+            return joint;
+        OMPL_INFORM("%s: %s: no joint plan in %.1f s; prioritized planning", name_.c_str(), request.label().c_str(),
+                    parameters_.firstJointSearchLimit);
+        std::string prioritizedFailure;
+        for (const std::vector<std::size_t> &order : priorityOrders(request))
+        {
+            SegmentResult prioritized = planSegmentPrioritized(
+                request, order,
+                ob::plannerOrTerminationCondition(ptc, timeLimitCondition(parameters_.prioritizedTimeLimit)));
+            if (prioritized.status == PlanningStatus::Solved)
+                return prioritized;
+            OMPL_DEBUG("%s: %s: %s", name_.c_str(), request.label().c_str(), prioritized.message.c_str());
+            if (prioritizedFailure.empty())
+                prioritizedFailure = prioritized.message;
+            if (ptc.eval())
+                break;
+        }
+        SegmentResult last = ptc.eval() ? joint : planSegmentWithCLCBS(request, ptc);
+        if (last.status != PlanningStatus::Solved && !prioritizedFailure.empty())
+            last.message += "; " + prioritizedFailure;
+        return last;
     }
 
     bool RoundPlanner::approach(const Context &context) const

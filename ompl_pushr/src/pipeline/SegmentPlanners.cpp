@@ -8,6 +8,7 @@
 #include <ompl/util/Exception.h>
 
 #include "ompl_pushr/multirobot/CLCBSSearch.h"
+#include "ompl_pushr/multirobot/PrioritizedSearch.h"
 
 namespace ompl_pushr
 {
@@ -71,69 +72,125 @@ namespace ompl_pushr
         return result;
     }
 
-    SegmentResult planSegmentWithCLCBS(const SegmentRequest &request, const ob::PlannerTerminationCondition &ptc)
+    namespace
     {
-        const MultiRobotProblem &problem = request.problem;
-        MultiRobotProblem moving = problem;
-        moving.robots.clear();
-        moving.starts.clear();
-        moving.goals.clear();
-        std::vector<std::size_t> movingIndex;
-        for (std::size_t i = 0; i < problem.robotCount(); ++i)
+        /** The moving robots of \e request in \e order (indices into the request), the others as box
+            obstacles of their footprints. */
+        MultiRobotProblem movingProblem(const SegmentRequest &request, const std::vector<std::size_t> &order)
         {
-            if (request.moving[i])
+            const MultiRobotProblem &problem = request.problem;
+            MultiRobotProblem moving = problem;
+            moving.robots.clear();
+            moving.starts.clear();
+            moving.goals.clear();
+            for (const std::size_t i : order)
             {
-                movingIndex.push_back(i);
                 moving.robots.push_back(problem.robots[i]);
                 moving.starts.push_back(problem.starts[i]);
                 moving.goals.push_back(problem.goals[i]);
             }
-            else
-                moving.environment.boxObstacles.push_back(problem.robots[i].footprint.at(problem.starts[i]));
+            for (std::size_t i = 0; i < problem.robotCount(); ++i)
+                if (!request.moving[i])
+                    moving.environment.boxObstacles.push_back(problem.robots[i].footprint.at(problem.starts[i]));
+            return moving;
         }
 
-        SegmentResult result;
-        result.planner = "CL-CBS";
-        MultiRobotSolution solution;
-        try
+        /** Runs \e solve (a search of the moving robots in \e order) and spreads its trajectories over the
+            request's robots, the others waiting. */
+        template <typename Search>
+        SegmentResult planMovingRobots(const SegmentRequest &request, const std::vector<std::size_t> &order,
+                                       const std::string &plannerName, const CLCBSParameters &parameters,
+                                       const ob::PlannerTerminationCondition &ptc)
         {
-            CLCBSSearch search(std::move(moving), request.search);
-            solution = search.solve(ptc);
-        }
-        catch (const ompl::Exception &e)
-        {
-            result.status = PlanningStatus::Infeasible;
-            result.message = std::string("CL-CBS rejects the segment: ") + e.what();
+            const MultiRobotProblem &problem = request.problem;
+            SegmentResult result;
+            result.planner = plannerName;
+            MultiRobotSolution solution;
+            try
+            {
+                Search search(movingProblem(request, order), parameters);
+                solution = search.solve(ptc);
+            }
+            catch (const ompl::Exception &e)
+            {
+                result.status = PlanningStatus::Infeasible;
+                result.message = plannerName + " rejects the segment: " + e.what();
+                return result;
+            }
+            if (!solution.solved())
+            {
+                result.status =
+                    solution.status == PlanningStatus::Approximate ? PlanningStatus::Timeout : solution.status;
+                result.message = plannerName + " " + toString(solution.status) +
+                                 (solution.message.empty() ? std::string() : ": " + solution.message);
+                return result;
+            }
+            if (solution.trajectories.size() != order.size())
+            {
+                result.status = PlanningStatus::Infeasible;
+                result.message = plannerName + " returned " + std::to_string(solution.trajectories.size()) +
+                                 " trajectories for " + std::to_string(order.size()) + " robots";
+                return result;
+            }
+            for (const Trajectory &trajectory : solution.trajectories)
+                if (!trajectory.empty())
+                    result.duration = std::max(result.duration, trajectory.back().time);
+            result.trajectories.resize(problem.robotCount());
+            for (std::size_t i = 0; i < problem.robotCount(); ++i)
+                if (!request.moving[i])
+                    result.trajectories[i] = waitingTrajectory(problem.starts[i], result.duration);
+            for (std::size_t k = 0; k < order.size(); ++k)
+            {
+                Trajectory &trajectory = result.trajectories[order[k]];
+                trajectory = std::move(solution.trajectories[k]);
+                padTo(trajectory, result.duration);
+            }
             return result;
         }
-        if (!solution.solved())
+
+        std::vector<std::size_t> movingRobots(const SegmentRequest &request)
         {
-            result.status = solution.status == PlanningStatus::Approximate ? PlanningStatus::Timeout : solution.status;
-            result.message = std::string("CL-CBS ") + toString(solution.status) +
-                             (solution.message.empty() ? std::string() : ": " + solution.message);
-            return result;
+            std::vector<std::size_t> order;
+            for (std::size_t i = 0; i < request.problem.robotCount(); ++i)
+                if (request.moving[i])
+                    order.push_back(i);
+            return order;
         }
-        if (solution.trajectories.size() != movingIndex.size())
+    }  // namespace
+
+    SegmentResult planSegmentWithCLCBS(const SegmentRequest &request, const ob::PlannerTerminationCondition &ptc)
+    {
+        return planMovingRobots<CLCBSSearch>(request, movingRobots(request), "CL-CBS", request.search, ptc);
+    }
+
+    std::vector<std::vector<std::size_t>> priorityOrders(const SegmentRequest &request)
+    {
+        const MultiRobotProblem &problem = request.problem;
+        const std::vector<std::size_t> moving = movingRobots(request);
+        const auto distance = [&problem](std::size_t i) { return distanceXY(problem.starts[i], problem.goals[i]); };
+        std::vector<std::vector<std::size_t>> orders;
+        const auto add = [&orders](std::vector<std::size_t> order)
         {
-            result.status = PlanningStatus::Infeasible;
-            result.message = "CL-CBS returned " + std::to_string(solution.trajectories.size()) + " trajectories for " +
-                             std::to_string(movingIndex.size()) + " robots";
-            return result;
-        }
-        for (const Trajectory &trajectory : solution.trajectories)
-            if (!trajectory.empty())
-                result.duration = std::max(result.duration, trajectory.back().time);
-        result.trajectories.resize(problem.robotCount());
-        for (std::size_t i = 0; i < problem.robotCount(); ++i)
-            if (!request.moving[i])
-                result.trajectories[i] = waitingTrajectory(problem.starts[i], result.duration);
-        for (std::size_t k = 0; k < movingIndex.size(); ++k)
-        {
-            Trajectory &trajectory = result.trajectories[movingIndex[k]];
-            trajectory = std::move(solution.trajectories[k]);
-            padTo(trajectory, result.duration);
-        }
-        return result;
+            if (std::find(orders.begin(), orders.end(), order) == orders.end())
+                orders.push_back(std::move(order));
+        };
+        add(moving);
+        std::vector<std::size_t> order = moving;
+        std::reverse(order.begin(), order.end());
+        add(order);
+        // The longest drive first (it has the fewest ways around the others), then the shortest first.
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return distance(a) > distance(b); });
+        add(order);
+        std::reverse(order.begin(), order.end());
+        add(order);
+        return orders;
+    }
+
+    SegmentResult planSegmentPrioritized(const SegmentRequest &request, const std::vector<std::size_t> &order,
+                                         const ob::PlannerTerminationCondition &ptc)
+    {
+        return planMovingRobots<PrioritizedSearch>(request, order, "prioritized", request.search, ptc);
     }
 
     double soloDuration(const SegmentRequest &request, std::size_t i, const Pose2 &goal,

@@ -34,6 +34,19 @@ namespace ompl_pushr
         /** \brief Ends every trajectory stopped and waiting, and sets the plan's makespan. */
         void finish();
 
+        /** \brief Everything the assembly and its plan hold now, to go back to with restore(). */
+        struct Checkpoint
+        {
+            std::vector<Trajectory> trajectories;
+            std::vector<PlanSegment> segments;
+            std::vector<Pose2> robotPoses;
+            std::vector<Pose2> blockPoses;
+            double clock{0.0};
+        };
+        Checkpoint checkpoint() const;
+        /** \brief Forgets every segment appended (and block delivered) since \e checkpoint was taken. */
+        void restore(Checkpoint checkpoint);
+
     private:
         Plan &plan_;
         std::vector<Pose2> robotPoses_;

@@ -73,8 +73,20 @@ namespace ompl_pushr
         /** \brief The CL-CBS parameters of the approaches with back-off (reverse allowed): PuSHR's profile,
             the Reeds-Shepp shot from 3 footprint lengths as the original. */
         CLCBSParameters clcbsBackOff{CLCBSParameters::pushr()};
-        /** \brief Wall-clock limit of one CL-CBS call, s. */
+        /** \brief Wall-clock limit of one segment's search, s (all the tries below). */
         double segmentTimeLimit{30.0};
+        /** \brief CL-CBS's first try at a segment, s. When it runs out, prioritized planning tries a few
+            orders (priorityOrders()), prioritizedTimeLimit each, and then CL-CBS has the rest of
+            segmentTimeLimit: in narrow workspaces the joint search can branch for minutes over conflicts that
+            one robot waiting for another resolves. */
+        double firstJointSearchLimit{5.0};
+        /** \brief Wall-clock limit of one prioritized try, s. */
+        double prioritizedTimeLimit{2.0};
+        /** \brief Wall-clock limit of a round of two or more pushes, s. A round that fails (or runs out of it)
+            is split: the first half of its pushes (in robot order) stay, the others get a round of their own
+            right after, and planning goes on from the round's start. Pushes that cannot happen together
+            (robots whose paths or parking places exclude each other) then happen one after the other. */
+        double roundAttemptLimit{10.0};
         /** \brief Wall-clock limit of the whole planning, s (the termination condition given to
             PushrPlanner::plan() is honoured as well). */
         double totalTimeLimit{120.0};

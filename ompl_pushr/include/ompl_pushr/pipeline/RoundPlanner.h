@@ -44,6 +44,8 @@ namespace ompl_pushr
 
         SegmentRequest request(const Context &context, SegmentKind kind, Phase phase, bool carrying) const;
         bool run(const Context &context, SegmentRequest request, bool straight) const;
+        /** CL-CBS for a while, prioritized planning in a few orders, then CL-CBS for the rest of \e ptc. */
+        SegmentResult search(const SegmentRequest &request, const ompl::base::PlannerTerminationCondition &ptc) const;
         bool approach(const Context &context) const;
         bool push(const Context &context) const;
         void release(const Context &context) const;

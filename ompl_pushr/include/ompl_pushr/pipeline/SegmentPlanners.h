@@ -16,7 +16,7 @@ namespace ompl_pushr
     {
         PlanningStatus status{PlanningStatus::Solved};
         std::string message;
-        /** \brief "straight" or "CL-CBS". */
+        /** \brief "straight", "CL-CBS" or "prioritized". */
         std::string planner;
         std::vector<Trajectory> trajectories;
         double duration{0.0};
@@ -31,6 +31,15 @@ namespace ompl_pushr
         and wait. */
     SegmentResult planSegmentWithCLCBS(const SegmentRequest &request,
                                        const ompl::base::PlannerTerminationCondition &ptc);
+
+    /** \brief A few priority orders of the moving robots for planSegmentPrioritized(), without repeats: the
+        robots' order, its reverse, the longest drive first and the shortest first. */
+    std::vector<std::vector<std::size_t>> priorityOrders(const SegmentRequest &request);
+
+    /** \brief Prioritized planning (PrioritizedSearch) of the moving robots in \e order (robot indices of the
+        request) within \e ptc: fast and incomplete, a fallback for segments whose joint search runs long. */
+    SegmentResult planSegmentPrioritized(const SegmentRequest &request, const std::vector<std::size_t> &order,
+                                         const ompl::base::PlannerTerminationCondition &ptc);
 
     /** \brief How long robot \e i alone needs to reach \e goal in the segment's world (the robots that stay
         put are obstacles, the other movers ignored), with \e parameters within \e ptc; infinity if it

@@ -39,7 +39,7 @@ namespace ompl_pushr
         unsigned round{0};      ///< 0-based assignment round
         double startTime{0.0};  ///< s since the plan starts
         double duration{0.0};   ///< s, the segment's makespan
-        /** \brief Who made it: "CL-CBS" or "straight". */
+        /** \brief Who made it: "CL-CBS", "prioritized" or "straight". */
         std::string planner;
         /** \brief The problem this segment solves, for re-validation: every robot (idle ones too), its
             profile (steering limit, reverse, footprint), the static obstacles and the blocks that are
