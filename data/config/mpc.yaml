@@ -37,6 +37,7 @@ gear_switch_tolerance: 0.05  # m: the gear changes this close to a cusp (or past
 
 # Feasibility: rollouts whose (planning or carrying) footprint leaves the arena are never chosen
 avoid_obstacles: true        # static obstacles make rollouts infeasible too
+obstacle_clearance: 0.01     # m the body (and a pushed block) keeps from walls and obstacles
 
 # Inter-robot avoidance beside collision_weight (all off for the GP baseline)
 yield_to_others: true        # moving rollouts whose car body soon meets another car's are infeasible

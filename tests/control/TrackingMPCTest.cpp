@@ -235,6 +235,25 @@ TEST_F(TrackingMPCTest, CollisionTermChangesTheChoice)
     EXPECT_GT(caringDistance, 0.45);
 }
 
+TEST_F(TrackingMPCTest, ACarOffItsPlanInATightPassageStillDrivesThrough)
+{
+    // Walls 0.19 m either side of a straight plan: the plan keeps the padded footprint (half width 0.175 m)
+    // clear, a car starting 3 cm to the side does not, but its body (0.135 m) has room. Held to the padding,
+    // every rollout was infeasible and the car stood there for good.
+    Environment passage = openWorkspace();
+    for (const double side : {-1.0, 1.0})
+        passage.boxObstacles.push_back({2.0, side * (0.19 + 0.1), 0.0, 3.0, 0.1});
+    const Trajectory plan = makePlan({0.0, 0.0, 0.0}, repeat(forward(), 15));
+    ASSERT_LT(Footprint::planning().halfWidth, 0.19);
+    TrackingMPC mpc({}, passage);
+    const LoopResult result = runLoop(mpc, plan, {0.0, 0.03, 0.0}, plan.back().time + 5.0);
+    EXPECT_GE(result.finishTime, 0.0);
+    EXPECT_LT(result.finalError, 0.03);
+    for (const Pose2 &pose : result.poses)
+        for (const OrientedBox &wall : passage.boxObstacles)
+            EXPECT_FALSE(overlaps(Footprint::body().at(pose), wall));
+}
+
 TEST_F(TrackingMPCTest, NeverChoosesARolloutThatLeavesTheWorkspace)
 {
     Environment walled;

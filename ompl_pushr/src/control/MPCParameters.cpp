@@ -107,6 +107,7 @@ namespace ompl_pushr
         check.positive(goalTolerance, "goal_tolerance");
         check.positive(gearSwitchTolerance, "gear_switch_tolerance");
         check.nonNegative(yieldClearance, "yield_clearance");
+        check.nonNegative(obstacleClearance, "obstacle_clearance");
         check.positive(scheduleHoldLag, "schedule_hold_lag");
         check.positive(scheduleHoldRate, "schedule_hold_rate");
         check.require(scheduleHoldRate <= 1.0, "schedule_hold_rate", "must be at most 1", scheduleHoldRate);

@@ -131,6 +131,7 @@ namespace ompl_pushr
                 { p.avoidObstacles = r.flag(n, k); };
                 t["yield_to_others"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
                 { p.yieldToOthers = r.flag(n, k); };
+                real("obstacle_clearance", &MPCParameters::obstacleClearance);
                 real("yield_clearance", &MPCParameters::yieldClearance);
                 whole("yield_steps", &MPCParameters::yieldSteps);
                 t["hold_schedule_for_laggards"] = [](const Reader &r, const YAML::Node &n, const std::string &k,
@@ -214,6 +215,7 @@ namespace ompl_pushr
         line("goal_tolerance", formatNumber(p.goalTolerance));
         line("gear_switch_tolerance", formatNumber(p.gearSwitchTolerance));
         line("avoid_obstacles", p.avoidObstacles ? "true" : "false");
+        line("obstacle_clearance", formatNumber(p.obstacleClearance));
         line("yield_to_others", p.yieldToOthers ? "true" : "false");
         line("yield_clearance", formatNumber(p.yieldClearance));
         line("yield_steps", std::to_string(p.yieldSteps));

@@ -136,6 +136,11 @@ namespace ompl_pushr
         /** \brief Whether rollouts that hit the Environment's static obstacles are infeasible too (not only
             those that leave the workspace). */
         bool avoidObstacles{true};
+        /** \brief How far the body (with the block while pushing) keeps from walls and obstacles in every
+            rollout, m. The plans keep the padded planning footprint clear: the padding is the room for tracking
+            error, and a controller held to it too would find no feasible move at all for a car a few
+            centimetres off its plan in a tight passage, and stand there for good. */
+        double obstacleClearance{0.01};
         ///@}
 
         /** \name Inter-robot avoidance beside a_col
@@ -175,11 +180,12 @@ namespace ompl_pushr
         /** \brief The steering limit of a phase: pushSteering() when pushing, else freeSteeringLimit. */
         double steeringLimit(bool pushing) const { return pushing ? pushSteering() : freeSteeringLimit; }
 
-        /** \brief The box a rollout keeps inside the arena (and clear of obstacles) in a phase: the car's
-            planning footprint, or its carrying footprint while pushing (the planners' own). */
+        /** \brief The box a rollout keeps inside the arena (and clear of obstacles) in a phase: the car's body,
+            or its body with the block while pushing, grown by obstacleClearance. */
         Footprint footprint(bool pushing) const
         {
-            return pushing ? Footprint::carrying(blockSize, physics.car) : Footprint::planning(physics.car);
+            return (pushing ? Footprint::carryingBody(blockSize, physics.car) : Footprint::body(physics.car))
+                .inflated(obstacleClearance);
         }
 
         /** \brief The first unusable value, or nothing when all are usable. */

@@ -37,10 +37,16 @@ namespace ompl_pushr
             it rides on the bumper, plus the front padding (MuSHR with the 0.1 m cube: 0.53 m ahead). */
         static Footprint carrying(double blockSize, const CarGeometry &car = {})
         {
-            const Footprint padded = planning(car);
-            const double blockHalfWidth = 0.5 * blockSize + car.sidePadding;
-            return {car.bumperAhead + car.pushStandoff() + blockSize + car.frontPadding, padded.back,
-                    padded.halfWidth > blockHalfWidth ? padded.halfWidth : blockHalfWidth};
+            const Footprint body = carryingBody(blockSize, car);
+            return {body.front + car.frontPadding, body.back + car.rearPadding, body.halfWidth + car.sidePadding};
+        }
+
+        /** \brief carrying() without the padding: the body and the block from the push's start to its end. */
+        static Footprint carryingBody(double blockSize, const CarGeometry &car = {})
+        {
+            const double blockHalfWidth = 0.5 * blockSize;
+            return {car.bumperAhead + car.pushStandoff() + blockSize, car.rearOverhang,
+                    car.halfWidth > blockHalfWidth ? car.halfWidth : blockHalfWidth};
         }
 
         /** \brief The MuSHR planning footprint (planning() of the default CarGeometry). */
