@@ -34,6 +34,7 @@ timing_offset: 0.0           # s behind schedule to aim for (the original's timi
 # Termination and gears
 goal_tolerance: 0.02         # m: finished this close to the final pose (or past it)
 gear_switch_tolerance: 0.05  # m: the gear changes this close to a cusp (or past it)
+blocked_cusp_tolerance: 0.15 # m: ... or this close when no moving rollout is feasible
 
 # Feasibility: rollouts whose (planning or carrying) footprint leaves the arena are never chosen
 avoid_obstacles: true        # static obstacles make rollouts infeasible too

@@ -254,6 +254,32 @@ TEST_F(TrackingMPCTest, ACarOffItsPlanInATightPassageStillDrivesThrough)
             EXPECT_FALSE(overlaps(Footprint::body().at(pose), wall));
 }
 
+TEST_F(TrackingMPCTest, ChangesGearBeforeACuspAWallPutsOutOfReach)
+{
+    // Forward 1 m towards a wall, then back. At the cusp (y = 5.7) the bumper would be 8 cm into the wall at
+    // y = 6: out of the body's reach by more than the gear-switch tolerance. A car standing 10 cm before it, where
+    // every forward rollout meets the wall, changes gear there instead of standing before the wall for good.
+    Environment walled;
+    walled.bounds = {0.0, 0.0, 4.0, 6.0};
+    walled.boundsMargin = 0.0;
+    const Trajectory plan =
+        makePlan({2.0, 4.7, M_PI / 2}, repeat(forward(), 5) + repeat(reverse(0.0, Phase::Approach), 5));
+    const Pose2 beforeTheCusp{2.0, 5.6, M_PI / 2};
+    ASSERT_TRUE(insideBounds(Footprint::body().at(beforeTheCusp), walled.bounds, 0.0));
+    ASSERT_FALSE(insideBounds(Footprint::body().at(plan[5].pose), walled.bounds, 0.0));
+    MPCParameters parameters;
+    TrackingMPC mpc(parameters, walled);
+    const LoopResult result = runLoop(mpc, plan, beforeTheCusp, plan.back().time + 5.0);
+    EXPECT_GE(result.finishTime, 0.0);
+    EXPECT_LT(result.finalError, 0.05);
+    for (const Pose2 &pose : result.poses)
+        EXPECT_TRUE(insideBounds(Footprint::body().at(pose), walled.bounds, 0.0));
+
+    parameters.blockedCuspTolerance = 0.0;
+    TrackingMPC stubborn(parameters, walled);
+    EXPECT_LT(runLoop(stubborn, plan, beforeTheCusp, plan.back().time + 5.0).finishTime, 0.0);
+}
+
 TEST_F(TrackingMPCTest, NeverChoosesARolloutThatLeavesTheWorkspace)
 {
     Environment walled;
@@ -325,10 +351,9 @@ TEST_F(TrackingMPCTest, MeetsTheBlockSquarelyAfterAShortFinalStraight)
 {
     // A 0.4 m arc at 0.3 rad, 0.1 m of straight, then the push: with the push steering in force 0.6 m ahead
     // (the look-ahead) the car could not finish the arc and met its block 0.17 rad askew, losing it.
-    const Trajectory plan = makePlan({0.0, 0.0, 0.0},
-                                     repeat(forward(0.3), 4) + repeat(forward(0.0), 1) +
-                                         repeat(forward(0.0, Phase::Push), 6),
-                                     0.25);
+    const Trajectory plan =
+        makePlan({0.0, 0.0, 0.0},
+                 repeat(forward(0.3), 4) + repeat(forward(0.0), 1) + repeat(forward(0.0, Phase::Push), 6), 0.25);
     std::size_t pushStart = 0;
     while (plan[pushStart].phase != Phase::Push)
         ++pushStart;

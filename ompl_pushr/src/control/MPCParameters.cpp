@@ -106,6 +106,7 @@ namespace ompl_pushr
 
         check.positive(goalTolerance, "goal_tolerance");
         check.positive(gearSwitchTolerance, "gear_switch_tolerance");
+        check.nonNegative(blockedCuspTolerance, "blocked_cusp_tolerance");
         check.nonNegative(yieldClearance, "yield_clearance");
         check.nonNegative(obstacleClearance, "obstacle_clearance");
         check.positive(scheduleHoldLag, "schedule_hold_lag");

@@ -169,6 +169,23 @@ namespace ompl_pushr
         }
     }
 
+    bool TrackingMPC::changesGearBeforeBlockedCusp(const Pose2 &pose)
+    {
+        const auto &runs = path_.runs();
+        if (run_ + 1 >= runs.size())
+            return false;
+        const ReferencePath::Sample &cusp = path_.sample(runs[run_].last);
+        if (std::hypot(pose.x - cusp.x, pose.y - cusp.y) > parameters_.blockedCuspTolerance)
+            return false;
+        const unsigned steps = parameters_.horizonSteps;
+        for (std::size_t k = 0; k < feasibleSteps_.size(); ++k)
+            if (k != ControlLibrary::stopIndex() && feasibleSteps_[k] == steps)
+                return false;
+        ++run_;
+        progress_ = runs[run_].first;
+        return true;
+    }
+
     CarControl TrackingMPC::computeControl(const Pose2 &pose, double time, const std::vector<OtherRobotState> &others)
     {
         if (status_.state != TrackingState::Tracking)
@@ -378,6 +395,8 @@ namespace ompl_pushr
         status_.rollout = best;
         status_.cost = bestCost;
         status_.feasible = bestSteps == steps;
+        if (library.isStop(best) && changesGearBeforeBlockedCusp(pose))
+            return computeControl(pose, time, others);
         if (library.isStop(best))
             return {};
         return {gear * parameters_.speed, library.steering(best, 0)};

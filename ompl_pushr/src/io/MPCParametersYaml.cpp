@@ -127,6 +127,7 @@ namespace ompl_pushr
                 real("timing_offset", &MPCParameters::timingOffset);
                 real("goal_tolerance", &MPCParameters::goalTolerance);
                 real("gear_switch_tolerance", &MPCParameters::gearSwitchTolerance);
+                real("blocked_cusp_tolerance", &MPCParameters::blockedCuspTolerance);
                 t["avoid_obstacles"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
                 { p.avoidObstacles = r.flag(n, k); };
                 t["yield_to_others"] = [](const Reader &r, const YAML::Node &n, const std::string &k, MPCParameters &p)
@@ -214,6 +215,7 @@ namespace ompl_pushr
         line("timing_offset", formatNumber(p.timingOffset));
         line("goal_tolerance", formatNumber(p.goalTolerance));
         line("gear_switch_tolerance", formatNumber(p.gearSwitchTolerance));
+        line("blocked_cusp_tolerance", formatNumber(p.blockedCuspTolerance));
         line("avoid_obstacles", p.avoidObstacles ? "true" : "false");
         line("obstacle_clearance", formatNumber(p.obstacleClearance));
         line("yield_to_others", p.yieldToOthers ? "true" : "false");

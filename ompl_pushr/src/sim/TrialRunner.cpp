@@ -238,13 +238,16 @@ namespace ompl_pushr
         recordTrace();
         updateArrivals();
 
-        const double timeLimit = options_.timeLimit > 0.0 ? options_.timeLimit : planEndTime() + options_.timeSlack;
+        // Without a fixed limit the trial ends timeSlack after the plans' end on the schedule clock, which holds
+        // for laggards slow down (to scheduleHoldRate at most, so the trial still ends).
+        const bool onSchedule = options_.timeLimit <= 0.0;
+        const double timeLimit = onSchedule ? planEndTime() + options_.timeSlack : options_.timeLimit;
         std::vector<std::vector<OtherRobotState>> others(robots, std::vector<OtherRobotState>(robots - 1));
         std::vector<CarControl> commands(robots);
         bool allFinished = false;
         // The shared plan clock: it follows the simulated time, but slows while a robot is far behind.
         double scheduleTime = 0.0;
-        while (simulator.time() < timeLimit - 1e-9)
+        while ((onSchedule ? scheduleTime : simulator.time()) < timeLimit - 1e-9)
         {
             for (std::size_t i = 0; i < robots; ++i)
             {

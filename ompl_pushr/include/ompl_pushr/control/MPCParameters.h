@@ -129,6 +129,10 @@ namespace ompl_pushr
         /** \brief The gear changes at a cusp of the plan once the robot is this close to it (or has passed
             it), metres (the original: 0.07 m). */
         double gearSwitchTolerance{0.05};
+        /** \brief A car that no feasible moving rollout takes any closer to a cusp changes gear there anyway once
+            it is this close, metres: a cusp the plan puts near a wall can be out of reach by a few centimetres
+            for a car slightly off its plan, which would otherwise stand before it for good. */
+        double blockedCuspTolerance{0.15};
         ///@}
 
         /** \name Feasibility */

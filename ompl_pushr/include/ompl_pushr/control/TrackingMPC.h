@@ -173,9 +173,12 @@ namespace ompl_pushr
         void updateProgress(const Pose2 &pose);
 
         /** \brief Whether the box lies in the workspace (bounds policy) and, if asked, clear of obstacles. */
+        bool isFeasible(const BoxFrame &box, const Pose2 &pose) const;
         /** Whether a rollout box at \e step meets another robot's predicted body. */
         bool meetsOther(const BoxFrame &box, unsigned step, unsigned yieldSteps, std::size_t otherCount) const;
-        bool isFeasible(const BoxFrame &box, const Pose2 &pose) const;
+        /** After a stop was chosen: when no moving rollout is feasible and the cusp ending the current run is
+            within MPCParameters::blockedCuspTolerance, moves on to the next run and returns true. */
+        bool changesGearBeforeBlockedCusp(const Pose2 &pose);
 
         std::string name_{"TrackingMPC"};
         MPCParameters parameters_;

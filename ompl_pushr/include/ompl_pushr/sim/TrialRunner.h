@@ -31,7 +31,8 @@ namespace ompl_pushr
         MPCParameters mpc;
         /** \brief Actuation error per robot: empty = ideal actuators, one entry = the same for every robot. */
         std::vector<ActuationError> actuation;
-        /** \brief Simulated seconds after which the trial stops; 0 = the plans' end plus timeSlack. */
+        /** \brief Simulated seconds after which the trial stops; 0 = timeSlack after the plans' end on the
+            schedule clock (which MPCParameters::holdScheduleForLaggards slows while a robot lags behind). */
         double timeLimit{0.0};
         /** \brief Seconds allowed beyond the plans' end when timeLimit is 0. */
         double timeSlack{30.0};
