@@ -46,6 +46,8 @@ namespace
         std::string planner{"clcbs"};
         unsigned batch{10};
         std::string format{"auto"};
+        std::string clock{"wall"};
+        std::string priorityAfter;  // empty: pushr's default
         std::string filter;
         std::string csv;
         double memoryLimitMb{4096.0};
@@ -75,7 +77,9 @@ namespace
         std::string status{"not run"};  // solved, timeout, infeasible, invalid plan, input error, crashed, killed
         bool validated{false};
         bool validatorFailure{false};  // the planner claimed a solution the validator rejected
-        double runtime{0.0};           // s of search, as the planner reports it
+        double runtime{0.0};           // s of search: wall clock as the planner reports it, or CPU (--clock cpu)
+        double wallRuntime{0.0};       // s of search, wall clock
+        double cpuRuntime{0.0};        // s of search, CPU
         double wall{0.0};              // s of the whole child process
         double makespan{0.0};          // the original's units
         double flowtime{0.0};
@@ -197,7 +201,10 @@ namespace
                                                   "--time-limit",  std::to_string(settings_.timeLimit),
                                                   "--planner",     settings_.planner,
                                                   "--batch",       std::to_string(settings_.batch),
-                                                  "--format",      settings_.format};
+                                                  "--format",      settings_.format,
+                                                  "--clock",       settings_.clock};
+            if (!settings_.priorityAfter.empty())
+                arguments.insert(arguments.end(), {"--priority-after", settings_.priorityAfter});
             const std::string out = outputOf(index, "out").string();
             const std::string err = outputOf(index, "err").string();
             std::cout.flush();
@@ -229,8 +236,9 @@ namespace
 
         void killOverdue()
         {
-            // The planners honour the time limit themselves; this only guards against a hang.
-            const double grace = 1.5 * settings_.timeLimit + 30.0;
+            // The planners honour the time limit themselves; this only guards against a hang (a CPU-time
+            // limit may take many times as long on a loaded machine).
+            const double grace = (settings_.clock == "cpu" ? 20.0 : 1.5) * settings_.timeLimit + 30.0;
             for (auto &[pid, child] : running_)
             {
                 const double elapsed =
@@ -280,7 +288,9 @@ namespace
             }
             const std::string planned = result.value("status", std::string("unknown"));
             outcome.message = result.value("message", lastLine(err));
-            outcome.runtime = result.value("runtime_s", 0.0);
+            outcome.wallRuntime = result.value("runtime_s", 0.0);
+            outcome.cpuRuntime = result.value("search_cpu_s", 0.0);
+            outcome.runtime = settings_.clock == "cpu" ? outcome.cpuRuntime : outcome.wallRuntime;
             outcome.validated = result.value("validated", false);
             if (planned == "input_error")
             {
@@ -380,7 +390,8 @@ namespace
 
         std::cout << "\nCL-CBS suite: planner " << settings.planner << ", batch "
                   << (settings.batch == 0 ? std::string("off (all agents jointly)") : std::to_string(settings.batch))
-                  << ", time limit " << settings.timeLimit << " s, " << outcomes.size() << " instances\n"
+                  << ", time limit " << settings.timeLimit << " s (" << settings.clock << " clock), " << outcomes.size()
+                  << " instances\n"
                   << "success = validated plans only; runtimes, makespan and flowtime over the solved instances "
                      "(makespan and flowtime in the original's units, steps * 2.118); peak memory over all\n\n";
         std::cout << "| map | agents | kind | n | success | median s | max s | median makespan | median flowtime | "
@@ -454,15 +465,16 @@ namespace
         ompl_pushr::AtomicFileWriter writer(settings.csv);
         std::ostream &out = writer.stream();
         out << "instance,map,agents,kind,planner,batch,time_limit_s,status,validated,validator_failure,runtime_s,"
-               "wall_s,makespan,flowtime,cost,peak_mb,exit_code,message\n";
+               "search_wall_s,search_cpu_s,wall_s,makespan,flowtime,cost,peak_mb,exit_code,message\n";
         out << std::setprecision(10);
         for (const Outcome &outcome : outcomes)
             out << csvField(outcome.path) << "," << outcome.group.map() << "," << outcome.group.agents << ","
                 << csvField(outcome.group.kind) << "," << settings.planner << "," << settings.batch << ","
                 << settings.timeLimit << "," << outcome.status << "," << (outcome.validated ? 1 : 0) << ","
-                << (outcome.validatorFailure ? 1 : 0) << "," << outcome.runtime << "," << outcome.wall << ","
-                << outcome.makespan << "," << outcome.flowtime << "," << outcome.cost << "," << outcome.peakMb << ","
-                << outcome.exitCode << "," << csvField(outcome.message) << "\n";
+                << (outcome.validatorFailure ? 1 : 0) << "," << outcome.runtime << "," << outcome.wallRuntime << ","
+                << outcome.cpuRuntime << "," << outcome.wall << "," << outcome.makespan << "," << outcome.flowtime
+                << "," << outcome.cost << "," << outcome.peakMb << "," << outcome.exitCode << ","
+                << csvField(outcome.message) << "\n";
         writer.commit();
     }
 }  // namespace
@@ -487,6 +499,12 @@ int main(int argc, char **argv)
         "CL-CBS batch size (0 = all agents jointly)")("format",
                                                       cli::choice(&settings.format, {"auto", "clcbs", "csdo"}),
                                                       "instance convention passed to pushr clcbs: auto, clcbs or csdo")(
+        "priority-after", po::value<std::string>(&settings.priorityAfter),
+        "passed to pushr clcbs: constraint-tree expansions of a batch before a priority-based search takes over "
+        "(0 = never; default: pushr's)")(
+        "clock", cli::choice(&settings.clock, {"wall", "cpu"}),
+        "what the time limit and the runtimes count: wall-clock seconds, or each instance's CPU seconds "
+        "(fair comparisons on a machine shared with other work)")(
         "filter", po::value<std::string>(&settings.filter),
         "regular expression searched in the path relative to FOLDER, e.g. '_ex[0-2]\\.yaml$'")(
         "csv", po::value<std::string>(&settings.csv), "write one row per instance to this CSV file")(

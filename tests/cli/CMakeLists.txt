@@ -8,6 +8,8 @@ ompl_pushr_add_test(cli_tests
 add_dependencies(cli_tests pushr)
 ompl_pushr_add_test(clcbs_cli_test SOURCES clcbs_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json yaml-cpp LABELS cli)
 add_dependencies(clcbs_cli_test pushr)
+ompl_pushr_add_test(clcbs_csdo_cli_test SOURCES clcbs_csdo_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json yaml-cpp LABELS cli)
+add_dependencies(clcbs_csdo_cli_test pushr)
 ompl_pushr_add_test(pipeline_cli_test SOURCES pipeline_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(pipeline_cli_test pushr)
 ompl_pushr_add_test(assign_cli_test SOURCES assign_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json yaml-cpp LABELS cli)

@@ -61,6 +61,21 @@ namespace
             }
         }
 
+        /** Reading \e content in \e format must fail naming \e key. */
+        void expectRejectedAs(const std::string &content, ClcbsFormat format, const std::string &key)
+        {
+            const std::string path = writeFile("bad.yaml", content);
+            try
+            {
+                readClcbsInstance(path, format);
+                ADD_FAILURE() << "accepted as " << toString(format) << ":\n" << content;
+            }
+            catch (const InputError &error)
+            {
+                EXPECT_EQ(error.key(), key) << error.what();
+            }
+        }
+
         fs::path directory_;
     };
 
@@ -247,4 +262,73 @@ TEST_F(ClcbsInstanceFormatTest, FailedWriteLeavesNoFile)
     EXPECT_THROW(writeClcbsSolution((directory_ / "missing" / "solution.yaml").string(), instance, oneTrajectoryShort),
                  std::runtime_error);
     EXPECT_EQ(std::distance(fs::directory_iterator(directory_), fs::directory_iterator{}), 1);  // valid.yaml
+}
+
+namespace
+{
+    // CSDO's convention: every obstacle [x, y, r] with its own radius, yaw counter-clockwise-positive.
+    const std::string kCsdoInstance = R"(agents:
+  - start: [10, 2, 0.5]
+    name: agent0
+    goal: [20, 14, -1.2]
+  - start: [30, 30, 3.0]
+    name: agent1
+    goal: [5, 5, -3.1]
+map:
+  dimensions: [50, 40]
+  obstacles:
+  - [25.5, 20.25, 0.5]
+  - [40.0, 10.0, 2.25]
+)";
+}  // namespace
+
+TEST_F(ClcbsInstanceFormatTest, CsdoObstaclesKeepTheirRadiusAndYawIsCounterClockwise)
+{
+    for (const ClcbsFormat format : {ClcbsFormat::Auto, ClcbsFormat::Csdo})
+    {
+        const ClcbsInstance instance = readClcbsInstance(writeFile("csdo.yaml", kCsdoInstance), format);
+        EXPECT_EQ(instance.format, ClcbsFormat::Csdo);
+        const std::vector<Circle> &discs = instance.problem.environment.circleObstacles;
+        ASSERT_EQ(discs.size(), 2u);
+        EXPECT_DOUBLE_EQ(discs[0].centerX, 25.5);
+        EXPECT_DOUBLE_EQ(discs[0].centerY, 20.25);
+        EXPECT_DOUBLE_EQ(discs[0].radius, 0.5);
+        EXPECT_DOUBLE_EQ(discs[1].radius, 2.25);
+        // No sign change: the file's yaw is ours.
+        EXPECT_DOUBLE_EQ(instance.problem.starts[0].yaw, 0.5);
+        EXPECT_DOUBLE_EQ(instance.problem.goals[0].yaw, -1.2);
+        EXPECT_DOUBLE_EQ(instance.problem.starts[1].yaw, 3.0);
+        EXPECT_DOUBLE_EQ(instance.problem.goals[1].yaw, -3.1);
+        // The car and the search are CL-CBS's.
+        EXPECT_NEAR(instance.problem.robots[0].minTurningRadius(), 3.0, 1e-12);
+        EXPECT_EQ(instance.parameters.batchSize, 10u);
+    }
+    // A map with no obstacles at all is CSDO's (CL-CBS's generator always writes a placeholder).
+    const ClcbsInstance empty = readClcbsInstance(writeFile(
+        "empty.yaml", "agents:\n  - {name: a, start: [1, 2, 0.3], goal: [8, 9, 0]}\nmap: {dimensions: [10, 10]}\n"));
+    EXPECT_EQ(empty.format, ClcbsFormat::Csdo);
+    EXPECT_DOUBLE_EQ(empty.problem.starts[0].yaw, 0.3);
+    // Each convention rejects the other's obstacles, naming the first one.
+    expectRejectedAs(kCsdoInstance, ClcbsFormat::Clcbs, "map.obstacles[0]");
+    expectRejectedAs(kValidInstance, ClcbsFormat::Csdo, "map.obstacles[0]");
+    expectRejectedAs(replaced(kCsdoInstance, "[40.0, 10.0, 2.25]", "[40.0, 10.0, 0]"), ClcbsFormat::Auto,
+                     "map.obstacles[1][2]");
+    expectRejectedAs(replaced(kCsdoInstance, "[40.0, 10.0, 2.25]", "[40.0, 10.0]"), ClcbsFormat::Auto,
+                     "map.obstacles[1]");
+}
+
+TEST_F(ClcbsInstanceFormatTest, CsdoSolutionKeepsTheFilesYawConvention)
+{
+    const ClcbsInstance instance = readClcbsInstance(writeFile("csdo.yaml", kCsdoInstance));
+    MultiRobotSolution solution;
+    solution.status = PlanningStatus::Solved;
+    for (std::size_t i = 0; i < 2; ++i)
+        solution.trajectories.push_back({{0.0, instance.problem.starts[i], Direction::Forward},
+                                         {1.0, instance.problem.goals[i], Direction::Stopped}});
+    const std::string path = (directory_ / "solution.yaml").string();
+    writeClcbsSolution(path, instance, solution);
+    const YAML::Node written = YAML::LoadFile(path);
+    EXPECT_NEAR(written["schedule"]["agent0"][0]["yaw"].as<double>(), 0.5, 1e-12);
+    EXPECT_NEAR(written["schedule"]["agent0"][1]["yaw"].as<double>(), -1.2, 1e-12);
+    EXPECT_NEAR(written["schedule"]["agent1"][0]["yaw"].as<double>(), 3.0, 1e-12);
 }

@@ -13,3 +13,8 @@ ompl_pushr_add_test(stock_planners_test
     SOURCES stock_planners_test.cpp
     DEPENDS ompl_pushr::multirobot ompl_pushr::plan yaml-cpp
     TIMEOUT 120)
+ompl_pushr_add_test(priority_tree_search_test
+    SOURCES priority_tree_search_test.cpp
+    DEPENDS ompl_pushr::multirobot ompl_pushr::plan yaml-cpp)
+# The priority-based search is a private part of the multirobot library.
+target_include_directories(priority_tree_search_test PRIVATE ${PROJECT_SOURCE_DIR}/ompl_pushr/src/multirobot)

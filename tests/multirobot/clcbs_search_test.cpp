@@ -200,6 +200,40 @@ TEST_F(CLCBSSearchTest, ForwardOnlyRobotMatchesExhaustiveSearch)
     expectOptimal(tinyProblem(false, {{1, 1}, {1, 1}, {1, 1}, {0, 1}, {-1, 1}}));
 }
 
+// Pose pairs on which OMPL 1.5.2's Dubins solver aborts the process (an assertion after it snaps an arc of
+// almost 2 pi to 0; tests/state_spaces/DubinsCurveTest.cpp): a forward-only car whose heuristic and
+// analytic shot meet such a pair at the start must plan the nearly straight path, not abort.
+TEST_F(CLCBSSearchTest, ForwardOnlyShotOnANearlyStraightPairDoesNotAbort)
+{
+    const Pose2 pairs[][2] = {{{1.0718138484720618, -0.069241188516374619, -0.72918962551151589},
+                               {64.238319261744039, -56.505962568392185, -0.7291791278221601}},
+                              {{-2.6790603245550049, 0.45700973314867444, 2.36623728295723},
+                               {-5.9707822714480923, 3.6832739287518712, 2.3662276209006246}},
+                              {{1.1764870198688226, -2.0303829727566356, -1.0543247408555638},
+                               {8.195862954888689, -14.39092255730672, -1.0543662423521309}}};
+    for (const auto &pair : pairs)
+    {
+        MultiRobotProblem problem = tinyProblem(false, {});
+        problem.environment.bounds = {std::min(pair[0].x, pair[1].x) - 5.0, std::min(pair[0].y, pair[1].y) - 5.0,
+                                      std::max(pair[0].x, pair[1].x) + 5.0, std::max(pair[0].y, pair[1].y) + 5.0};
+        problem.starts = {pair[0]};
+        problem.goals = {pair[1]};
+        const double gap = std::hypot(pair[1].x - pair[0].x, pair[1].y - pair[0].y);
+        CLCBSParameters parameters;
+        // The steering term everywhere and the shot from the start itself.
+        parameters.steeringHeuristicRange = INFINITY;
+        parameters.analyticExpansionFactor = 2.0 * gap / problem.robots[0].footprint.length();
+        const MultiRobotSolution solution = CLCBSSearch(problem, parameters).solve(30.0);
+        ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
+        EXPECT_TRUE(validatePlan(problem, solution.trajectories).valid);
+        // The shot is the nearly straight Dubins curve: barely longer than the gap.
+        EXPECT_NEAR(solution.cost, gap, 1e-3 * gap);
+        const Pose2 &end = solution.trajectories[0].back().pose;
+        EXPECT_NEAR(end.x, pair[1].x, 1e-6);
+        EXPECT_NEAR(end.y, pair[1].y, 1e-6);
+    }
+}
+
 TEST_F(CLCBSSearchTest, HeadOnSwapOfTwoCarsIsSolvedAndValid)
 {
     MultiRobotProblem problem =
@@ -293,6 +327,21 @@ TEST_F(CLCBSSearchTest, InfeasibleProblemsAreReportedNotSearched)
     MultiRobotProblem walledOff = base;
     walledOff.environment.boxObstacles.push_back({2.0, 3.0, 0.0, 0.2, 3.5});
     expectInfeasible(walledOff, InfeasibilityReason::Unreachable);
+}
+
+// A search that gives up proves nothing: a robot whose search alone stops at its node limit is
+// reported as a timeout (unknown), never as infeasible.
+TEST_F(CLCBSSearchTest, GivingUpIsNotInfeasible)
+{
+    const MultiRobotProblem problem = test::crossing(2, 1.5);
+    CLCBSParameters parameters;
+    parameters.lowLevelNodeLimit = 3;
+    CLCBSSearch search(problem, parameters);
+    const MultiRobotSolution solution = search.solve(20.0);
+    EXPECT_EQ(solution.status, PlanningStatus::Timeout) << solution.message;
+    EXPECT_EQ(search.infeasibilityReason(), InfeasibilityReason::None);
+    EXPECT_NE(solution.message.find("node limit"), std::string::npos) << solution.message;
+    EXPECT_NE(solution.message.find("unknown"), std::string::npos) << solution.message;
 }
 
 // The swept checks are exact: a car that starts 1 mm beside an obstacle and drives past it takes the

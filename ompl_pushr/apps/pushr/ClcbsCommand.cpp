@@ -1,5 +1,7 @@
 // pushr clcbs: plans a CL-CBS benchmark instance with the original's car, re-checks the plan with
 // the independent validator and writes it in the original's output schema.
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -71,6 +73,25 @@ namespace ompl_pushr::cli
             }
             return solution;
         }
+
+        /** CPU seconds this process has used (all threads). */
+        double processCpuSeconds()
+        {
+            timespec now{};
+            ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+            return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+        }
+
+        /** A limit on this process's CPU time from now: on a machine shared with other work, runs
+            compare by the work they did rather than by the share of the machine they got. */
+        ompl::base::PlannerTerminationCondition cpuTimeLimitCondition(double seconds)
+        {
+            if (isUnlimited(seconds))
+                return ompl::base::plannerNonTerminatingCondition();
+            const double start = processCpuSeconds();
+            return ompl::base::PlannerTerminationCondition([start, seconds]
+                                                           { return processCpuSeconds() - start >= seconds; });
+        }
     }  // namespace
 
     int runClcbs(const std::vector<std::string> &arguments)
@@ -78,7 +99,7 @@ namespace ompl_pushr::cli
         CommandLine line(
             "clcbs",
             "usage: pushr clcbs INSTANCE.yaml -o SOLUTION.yaml [--time-limit S] [--batch K] [--planner NAME] "
-            "[--format auto|clcbs|csdo] [--json]\n\n"
+            "[--priority-after N] [--format auto|clcbs|csdo] [--clock wall|cpu] [--json]\n\n"
             "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format, or CSDO's: obstacles [x, y, r], yaw "
             "counter-clockwise) with the original's car, checks the plan with the independent plan validator and "
             "writes it in the original's output schema, yaw in the instance's convention (makespan and flowtime in "
@@ -91,6 +112,8 @@ namespace ompl_pushr::cli
         unsigned batch = CLCBSParameters::originalBenchmark().batchSize;
         std::string planner = "clcbs";
         std::string formatName = "auto";
+        std::string clock = "wall";
+        unsigned priorityAfter = CLCBSParameters::originalBenchmark().priorityAfterExpansions;
         line.output("output,o", OutputKind::File, "solution file to write (only when solved)", Presence::Optional);
         line.timeLimit(&timeLimit, "seconds of the whole run, reading the instance included");
         line.number("batch", &batch, Range<unsigned>::between(0, static_cast<unsigned>(limits::kMaxRobots)),
@@ -98,8 +121,13 @@ namespace ompl_pushr::cli
         line.choice(
             "planner", &planner, plannerChoices(),
             "clcbs, pp (prioritized planning) or a planner of the registry as it spells them (CLCBS, RRTConnect, ...)");
+        line.number("priority-after", &priorityAfter, Range<unsigned>::between(0, 1000000),
+                    "constraint-tree expansions of a batch before a priority-based search takes over (0 = never)");
         line.choice("format", &formatName, {"auto", "clcbs", "csdo"},
                     "instance convention: clcbs, csdo, or auto (obstacles [x, y, r] or none: csdo)");
+        line.choice("clock", &clock, {"wall", "cpu"},
+                    "what the time limit counts: wall-clock seconds, or this process's CPU seconds (for "
+                    "comparisons on a shared machine)");
         line.flag("json", "print one JSON object instead of the summary");
         line.input("instance", "instance file");
 
@@ -108,7 +136,8 @@ namespace ompl_pushr::cli
             [&]
             {
                 // The limit covers reading the instance and setting the search up too.
-                const ompl::base::PlannerTerminationCondition ptc = timeLimitCondition(timeLimit);
+                const ompl::base::PlannerTerminationCondition ptc =
+                    clock == "cpu" ? cpuTimeLimitCondition(timeLimit) : timeLimitCondition(timeLimit);
                 const std::string path = *line.text("instance");
                 const bool json = line.has("json");
                 const ClcbsFormat format = *parseClcbsFormat(formatName);
@@ -130,7 +159,9 @@ namespace ompl_pushr::cli
                 }
                 CLCBSParameters parameters = instance.parameters;
                 parameters.batchSize = batch;
+                parameters.priorityAfterExpansions = priorityAfter;
 
+                const double cpuBefore = processCpuSeconds();
                 const std::string canonical = canonicalPlannerName(planner);
                 MultiRobotSolution solution;
                 if (canonical == "CLCBS")
@@ -148,6 +179,7 @@ namespace ompl_pushr::cli
                         return static_cast<int>(kExitUsage);
                     }
 
+                const double searchCpu = processCpuSeconds() - cpuBefore;
                 PlanValidationReport report;
                 if (solution.solved())
                     report = validatePlan(instance.problem, solution.trajectories);
@@ -169,6 +201,7 @@ namespace ompl_pushr::cli
                         {"status", toString(solution.status)},
                         {"message", solution.message},
                         {"runtime_s", solution.runtime},
+                        {"search_cpu_s", searchCpu},
                         {"makespan", nullable(solution.solved(), statistics.makespan)},
                         {"flowtime", nullable(solution.solved(), statistics.flowtime)},
                         {"cost", nullable(solution.solved(), statistics.cost)},

@@ -19,6 +19,9 @@ namespace ompl_pushr
         parameters.constraintSteps = 2;
         parameters.batchSize = 10;
         parameters.heuristicWeight = 1.5;
+        // Measured on CSDO's room maps (benchmarks/clcbs_suite/README.md): the priority-based search
+        // resolves doors where the constraint tree stalls, and leaves instances it does not need alone.
+        parameters.priorityAfterExpansions = 50;
         return parameters;
     }
 
@@ -45,6 +48,8 @@ namespace ompl_pushr
             return "low-level node limit must be positive";
         if (!(memoryLimitMB > 0.0))
             return "memory limit must be positive";
+        if (priorityNodeBudget == 0)
+            return "priority node budget must be positive";
         if (terminationCheckInterval == 0)
             return "termination check interval must be positive";
         return {};

@@ -19,6 +19,7 @@ ompl_pushr_add_library(multirobot
         detail/SpaceTimeAStar.cpp
         detail/PlanningContext.cpp
         detail/ConstraintTreeSearch.cpp
+        detail/PriorityTreeSearch.cpp
         detail/GroupedSearch.cpp
     DEPENDS
         ompl_pushr::plan

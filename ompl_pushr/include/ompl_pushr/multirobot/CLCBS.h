@@ -38,6 +38,16 @@ namespace ompl_pushr
         unsigned int getBatchSize() const { return parameters_.batchSize; }
         void setMemoryLimit(double megabytes) { parameters_.memoryLimitMB = megabytes; }
         double getMemoryLimit() const { return parameters_.memoryLimitMB; }
+        /** \brief Constraint-tree expansions of a group before the priority-based search takes over
+            (CLCBSParameters::priorityAfterExpansions; 0 = never). */
+        void setPriorityAfterExpansions(unsigned int expansions) { parameters_.priorityAfterExpansions = expansions; }
+        unsigned int getPriorityAfterExpansions() const
+        {
+            return static_cast<unsigned int>(parameters_.priorityAfterExpansions);
+        }
+        /** \brief Expansion budget of the priority-based search (CLCBSParameters::priorityNodeBudget). */
+        void setPriorityNodeBudget(unsigned int expansions) { parameters_.priorityNodeBudget = expansions; }
+        unsigned int getPriorityNodeBudget() const { return static_cast<unsigned int>(parameters_.priorityNodeBudget); }
 
     protected:
         MultiRobotSolution plan(const MultiRobotProblem &problem, const CLCBSParameters &parameters,

@@ -59,6 +59,12 @@ namespace ompl_pushr
             Every other swept check (obstacles, workspace bounds, constraints, parked robots, robots
             turning alike) is exact. 0 = 0.1 % of the shortest footprint length. */
         double sweepTolerance{0.0};
+        /** \brief High-level expansions of a group's constraint tree before the group is handed to a
+            priority-based search (PBS) for at most \e priorityNodeBudget expansions; if that finds
+            nothing, the constraint tree starts again without a budget. 0 = constraint tree only. */
+        std::size_t priorityAfterExpansions{0};
+        /** \brief Expansion budget of the priority-based search (see \e priorityAfterExpansions). */
+        std::size_t priorityNodeBudget{2000};
         /** \brief Node cap of one low-level search (bounds its memory: ~120 bytes per node). */
         std::size_t lowLevelNodeLimit{1000000};
         /** \brief Approximate cap on the constraint tree's memory, megabytes. With the low level's node
@@ -72,8 +78,8 @@ namespace ompl_pushr
 
         /** \brief The original CL-CBS benchmark configuration (APRIL-ZJU/CL-CBS src/config.yaml):
             penalties turning 1.5, reversing 2.0, change of direction 2.0, no hard-turning penalty,
-            constraints of 2 steps, batches of 10, and the heuristic weight this implementation is
-            benchmarked with. */
+            constraints of 2 steps, batches of 10, and the heuristic weight and the priority-based
+            search after 50 constraint-tree expansions that this implementation is benchmarked with. */
         static CLCBSParameters originalBenchmark();
 
         /** \brief An empty string if every value is usable, else what is wrong (first problem). */

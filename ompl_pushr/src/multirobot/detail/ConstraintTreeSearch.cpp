@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
+
+#include "ConflictScanner.h"
 
 namespace ompl_pushr::detail
 {
@@ -17,16 +18,6 @@ namespace ompl_pushr::detail
             std::shared_ptr<const ConstraintLink> parent;
         };
 
-        /** A conflict between group members \e a < \e b: in step \e step (swept mode: at a fraction of
-            the motion from it) or at instant \e step. */
-        struct Conflict
-        {
-            int a{-1}, b{-1};
-            int step{0};
-            Constraint forA;  ///< keeps a clear of b
-            Constraint forB;  ///< keeps b clear of a
-        };
-
         struct TreeNode
         {
             std::vector<std::shared_ptr<const AgentPath>> paths;
@@ -37,6 +28,13 @@ namespace ompl_pushr::detail
             bool hasConflict{false};
             Conflict conflict;
             std::size_t bytes{0};
+
+            void take(const ConflictSummary &summary)
+            {
+                hasConflict = summary.hasConflict;
+                conflictCount = summary.conflictCount;
+                conflict = summary.conflict;
+            }
         };
 
         struct WorseNode
@@ -49,123 +47,6 @@ namespace ompl_pushr::detail
                     return a->conflictCount > b->conflictCount;
                 return a->id > b->id;
             }
-        };
-
-        /** Finds the earliest conflict of a set of paths and counts them all (the tie-breaker). A pair's
-            conflicts depend only on its two (immutable) paths, so they are memoised by path ids: a child
-            node, which differs from its parent in one path, only scans the pairs with that path. */
-        class ConflictScanner
-        {
-        public:
-            ConflictScanner(PlanningContext &context, const std::vector<int> &group) : context_(context), group_(group)
-            {
-            }
-
-            void scan(TreeNode &node)
-            {
-                const int members = static_cast<int>(group_.size());
-                node.hasConflict = false;
-                node.conflictCount = 0;
-                int bestStep = std::numeric_limits<int>::max();
-                int bestA = -1, bestB = -1;
-                for (int a = 0; a < members; ++a)
-                    for (int b = a + 1; b < members; ++b)
-                    {
-                        const PairConflicts pair = pairConflicts(node, a, b);
-                        node.conflictCount += pair.count;
-                        if (pair.count > 0 && pair.firstStep < bestStep)
-                        {
-                            bestStep = pair.firstStep;
-                            bestA = a;
-                            bestB = b;
-                        }
-                    }
-                if (bestA < 0)
-                    return;
-                node.hasConflict = true;
-                node.conflict = conflictAt(node, bestA, bestB, bestStep);
-            }
-
-            /** Bytes held by the memo. */
-            std::size_t memoryBytes() const { return memo_.size() * (sizeof(PairConflicts) + 32); }
-
-        private:
-            struct PairConflicts
-            {
-                int firstStep;
-                int count;
-            };
-
-            bool swept() const { return context_.settings().parameters.checkBetweenSteps; }
-
-            SweptFootprint sweepOf(const TreeNode &node, int member, int step) const
-            {
-                const AgentPath &path = *node.paths[member];
-                return context_.robot(group_[member]).robotSweep(path.poseAt(step), path.motionAt(step));
-            }
-
-            /** Whether members a and b collide in step (swept) or at instant (instant-only) \e step. */
-            bool collide(const TreeNode &node, int a, int b, int step) const
-            {
-                const SweptFootprint sweepA = sweepOf(node, a, step);
-                const SweptFootprint sweepB = sweepOf(node, b, step);
-                if (swept())
-                    return sweptOverlap(sweepA, sweepB, context_.settings().sweepResolution);
-                const BoxFrame frameA = frameAt(sweepA, 0.0, 0.0);
-                const BoxFrame frameB = frameAt(sweepB, 0.0, 0.0);
-                return !boundingCirclesDisjoint(frameA, frameB) && overlaps(frameA, frameB);
-            }
-
-            PairConflicts pairConflicts(const TreeNode &node, int a, int b)
-            {
-                const std::uint64_t key = (node.paths[a]->id << 32) | node.paths[b]->id;
-                const auto found = memo_.find(key);
-                if (found != memo_.end())
-                    return found->second;
-                // Motions of the same step are compared in lock-step; after its arrival a robot waits.
-                // Swept: steps 0 .. last arrival - 1; instant-only: instants 0 .. last arrival.
-                const int last = std::max(node.paths[a]->arrival(), node.paths[b]->arrival());
-                const int end = swept() ? last : last + 1;
-                PairConflicts pair{std::numeric_limits<int>::max(), 0};
-                for (int step = 0; step < end; ++step)
-                    if (collide(node, a, b, step))
-                    {
-                        pair.firstStep = std::min(pair.firstStep, step);
-                        ++pair.count;
-                    }
-                memo_.emplace(key, pair);
-                return pair;
-            }
-
-            Conflict conflictAt(const TreeNode &node, int a, int b, int step) const
-            {
-                const int window = static_cast<int>(context_.settings().parameters.constraintSteps);
-                Conflict conflict;
-                conflict.a = a;
-                conflict.b = b;
-                conflict.step = step;
-                const SweptFootprint sweepA = sweepOf(node, a, step);
-                const SweptFootprint sweepB = sweepOf(node, b, step);
-                if (swept())
-                {
-                    // Grown by the gap left at the contact (none at a true overlap), each box is
-                    // overlapped by the other robot's footprint at the contact itself, so the
-                    // constrained robot's old motion is sure to violate its constraint (progress).
-                    const SweptContact contact = sweptContact(sweepA, sweepB, context_.settings().sweepResolution);
-                    conflict.forA = {frameAt(sweepB, contact.fraction, contact.gap), step, step + window};
-                    conflict.forB = {frameAt(sweepA, contact.fraction, contact.gap), step, step + window};
-                }
-                else
-                {
-                    conflict.forA = {frameAt(sweepB, 0.0, 0.0), step, step + window};
-                    conflict.forB = {frameAt(sweepA, 0.0, 0.0), step, step + window};
-                }
-                return conflict;
-            }
-
-            PlanningContext &context_;
-            const std::vector<int> &group_;
-            std::unordered_map<std::uint64_t, PairConflicts> memo_;
         };
 
         const char *describe(LowLevelOutcome outcome)
@@ -195,7 +76,7 @@ namespace ompl_pushr::detail
 
     GroupResult searchConstraintTree(PlanningContext &context, const std::vector<int> &group,
                                      const StaticObstacleIndex &obstacles, const MovingObstacles &moving,
-                                     const ompl::base::PlannerTerminationCondition &ptc)
+                                     std::size_t expansionBudget, const ompl::base::PlannerTerminationCondition &ptc)
     {
         GroupResult result;
         const int members = static_cast<int>(group.size());
@@ -229,7 +110,7 @@ namespace ompl_pushr::detail
         }
 
         ConflictScanner scanner(context, group);
-        scanner.scan(*root);
+        root->take(scanner.scan(root->paths));
         // A binary heap of tree nodes (std::priority_queue cannot hand out its move-only top).
         std::vector<std::unique_ptr<TreeNode>> open;
         auto push = [&open](std::unique_ptr<TreeNode> node)
@@ -238,6 +119,7 @@ namespace ompl_pushr::detail
             std::push_heap(open.begin(), open.end(), WorseNode());
         };
         std::uint64_t nextId = 1;
+        std::size_t expansions = 0;
         double liveBytes = static_cast<double>(nodeBytes(*root, nullptr));
         for (const auto &path : root->paths)
             liveBytes += static_cast<double>(path->memoryBytes());
@@ -259,6 +141,12 @@ namespace ompl_pushr::detail
             {
                 result.status = GroupResult::Status::Solved;
                 result.paths = std::move(node->paths);
+                return result;
+            }
+            if (expansionBudget > 0 && expansions++ >= expansionBudget)
+            {
+                result.status = GroupResult::Status::OutOfBudget;
+                result.message = "the constraint tree reached its budget";
                 return result;
             }
             ++statistics.highLevelExpansions;
@@ -293,7 +181,7 @@ namespace ompl_pushr::detail
                 child->paths[member] = std::make_shared<const AgentPath>(std::move(found.path));
                 child->constraints = std::move(link);
                 child->id = nextId++;
-                scanner.scan(*child);
+                child->take(scanner.scan(child->paths));
                 child->bytes = nodeBytes(*child, child->paths[member].get());
                 liveBytes += static_cast<double>(child->bytes);
                 push(std::move(child));

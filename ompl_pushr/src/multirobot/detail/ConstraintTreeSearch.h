@@ -19,6 +19,7 @@ namespace ompl_pushr::detail
             Solved,
             Timeout,      ///< the termination condition fired
             MemoryLimit,  ///< the constraint tree outgrew CLCBSParameters::memoryLimitMB
+            OutOfBudget,  ///< the search expanded as many nodes as it was allowed
             Failed        ///< no plan: see \e failedRobot / \e message
         };
         Status status{Status::Failed};
@@ -37,10 +38,11 @@ namespace ompl_pushr::detail
         step instants), the lowest robot pair first. Each child forbids one of the two robots the
         other's footprint at the contact, from that step for constraintSteps more steps, and replans
         only that robot; children share every other path with their parent, and constraints are a
-        persistent list shared along the tree. Ties: fewer conflicts, then the older node. */
+        persistent list shared along the tree. Ties: fewer conflicts, then the older node. Stops as
+        Status::OutOfBudget after \e expansionBudget expansions (0 = no budget). */
     GroupResult searchConstraintTree(PlanningContext &context, const std::vector<int> &group,
                                      const StaticObstacleIndex &obstacles, const MovingObstacles &moving,
-                                     const ompl::base::PlannerTerminationCondition &ptc);
+                                     std::size_t expansionBudget, const ompl::base::PlannerTerminationCondition &ptc);
 }  // namespace ompl_pushr::detail
 
 #endif

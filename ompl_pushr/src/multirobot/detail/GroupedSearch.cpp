@@ -1,9 +1,64 @@
 #include "GroupedSearch.h"
 
 #include "ConstraintTreeSearch.h"
+#include "PriorityTreeSearch.h"
 
 namespace ompl_pushr::detail
 {
+    namespace
+    {
+        struct AloneVerdict
+        {
+            LowLevelOutcome outcome{LowLevelOutcome::Found};  ///< Exhausted: \e robot is unreachable alone
+            int robot{-1};
+            std::size_t expansions{0};
+        };
+
+        /** Plans each of \e robots alone in the static world (no other robot, no constraint) until
+            one exhausts its search (proven unreachable), stops at its node limit (unknown) or the
+            termination condition fires; Found if all of them reach their goals. */
+        AloneVerdict searchAlone(PlanningContext &context, const std::vector<int> &robots,
+                                 const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            const ConstraintTable none;
+            const MovingObstacles nobody;
+            AloneVerdict verdict;
+            for (const int robot : robots)
+            {
+                // Its cached static checks were made with other robots parked at their starts.
+                context.forgetStaticChecks(robot);
+                const LowLevelResult alone = context.plan(context.query(robot, context.obstacles(), none, nobody), ptc);
+                context.forgetStaticChecks(robot);
+                if (alone.outcome == LowLevelOutcome::Found)
+                    continue;
+                // Unknown (node limit): keep looking for a robot that is provably unreachable.
+                verdict = {alone.outcome, robot, alone.expansions};
+                if (alone.outcome != LowLevelOutcome::NodeLimit)
+                    return verdict;
+            }
+            return verdict;
+        }
+
+        /** The constraint tree; where it stalls (CLCBSParameters::priorityAfterExpansions), the
+            priority-based search, and if that finds nothing the constraint tree without a budget. */
+        GroupResult searchGroup(PlanningContext &context, const std::vector<int> &group,
+                                const StaticObstacleIndex &obstacles, const MovingObstacles &moving,
+                                const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            const CLCBSParameters &parameters = context.settings().parameters;
+            const std::size_t budget = parameters.priorityAfterExpansions;
+            if (budget == 0 || group.size() < 2)
+                return searchConstraintTree(context, group, obstacles, moving, 0, ptc);
+            GroupResult result = searchConstraintTree(context, group, obstacles, moving, budget, ptc);
+            if (result.status != GroupResult::Status::OutOfBudget)
+                return result;
+            result = searchPriorityTree(context, group, obstacles, moving, parameters.priorityNodeBudget, ptc);
+            if (result.status == GroupResult::Status::Solved || result.status == GroupResult::Status::Timeout)
+                return result;
+            return searchConstraintTree(context, group, obstacles, moving, 0, ptc);
+        }
+    }  // namespace
+
     MultiRobotSolution runGroupedSearch(PlanningContext &context, std::vector<std::vector<int>> groups,
                                         bool mergeOnFailure, const ompl::base::PlannerTerminationCondition &ptc,
                                         InfeasibilityReason &reason)
@@ -43,7 +98,7 @@ namespace ompl_pushr::detail
                     moving.add(*paths[robot], context.problem().robots[robot].footprint,
                                context.robot(robot).robotInflation);
 
-            GroupResult result = searchConstraintTree(context, groups[g], obstacles, moving, ptc);
+            GroupResult result = searchGroup(context, groups[g], obstacles, moving, ptc);
             const std::string where =
                 groups.size() > 1 ? " (group " + std::to_string(g + 1) + " of " + std::to_string(groups.size()) + ")"
                                   : std::string();
@@ -58,6 +113,7 @@ namespace ompl_pushr::detail
                     return finish(PlanningStatus::Timeout, "the termination condition fired" + where);
                 case GroupResult::Status::MemoryLimit:
                     return finish(PlanningStatus::Timeout, result.message + where);
+                case GroupResult::Status::OutOfBudget:  // not from searchGroup(): its last search has no budget
                 case GroupResult::Status::Failed:
                     break;
             }
@@ -75,12 +131,29 @@ namespace ompl_pushr::detail
                 g = into;
                 continue;
             }
-            reason = InfeasibilityReason::Unreachable;
-            if (groups.size() == 1)
+            // No plan, but other robots (fixed ones, or constraints) may be the cause: infeasible only
+            // if a robot finds no way even alone.
+            const std::vector<int> suspects = result.rootFailure ? std::vector<int>{result.failedRobot} : groups[g];
+            const AloneVerdict verdict = searchAlone(context, suspects, ptc);
+            if (verdict.outcome == LowLevelOutcome::Terminated)
+                return finish(PlanningStatus::Timeout, "the termination condition fired" + where);
+            if (verdict.outcome == LowLevelOutcome::Exhausted)
+            {
+                reason = InfeasibilityReason::Unreachable;
                 return finish(PlanningStatus::Infeasible,
-                              result.rootFailure ? result.message + " (alone, before any constraint)" : result.message);
-            return finish(PlanningStatus::Infeasible,
-                          result.message + where + " behind the robots planned before it (the order may be at fault)");
+                              "robot " + std::to_string(verdict.robot) +
+                                  ": unreachable alone: an exhaustive search of its motions (" +
+                                  std::to_string(verdict.expansions) +
+                                  " expansions, no other robot) found no way "
+                                  "to its goal");
+            }
+            const std::string excuse = verdict.outcome == LowLevelOutcome::NodeLimit
+                                           ? "; robot " + std::to_string(verdict.robot) +
+                                                 "'s search alone stopped at its node limit, so unknown"
+                                           : "; each reaches its goal alone, so not infeasible";
+            const std::string behind =
+                groups.size() > 1 ? where + " behind the robots planned before it (the order may be at fault)" : "";
+            return finish(PlanningStatus::Timeout, "gave up: " + result.message + behind + excuse);
         }
 
         solution = context.assemble(paths);

@@ -16,7 +16,7 @@ namespace ompl_pushr::detail
     }  // namespace
 
     HolonomicHeuristic::HolonomicHeuristic(const Environment &environment, double innerRadius, const Pose2 &goal,
-                                           double resolution)
+                                           double resolution, double minClusterExtent)
         : resolution_(resolution)
     {
         const WorkspaceBounds &bounds = environment.bounds;
@@ -77,9 +77,9 @@ namespace ompl_pushr::detail
         }
 
         // A detour around a blocked cluster of diameter D is at most (pi/2 - 1) D longer than the
-        // straight line, less than the 2.8 cells of slack costToGo() gives away for clusters under 5
-        // cells: then the grid cannot beat the Euclidean distance and is not worth its Dijkstra.
-        anyBlocked_ = anyBlocked_ && largestClusterExtent(blocked) >= 5;
+        // straight line: small clusters cannot make the grid beat the Euclidean distance by much, and
+        // then it is not worth its Dijkstra.
+        anyBlocked_ = anyBlocked_ && largestClusterExtent(blocked) * resolution_ >= minClusterExtent;
         if (!anyBlocked_)
             return;  // costToGo() says 0: the Euclidean term of the heuristic decides
         distance_.assign(cellCount, std::numeric_limits<float>::infinity());

@@ -17,7 +17,10 @@ namespace ompl_pushr::detail
     class HolonomicHeuristic
     {
     public:
-        HolonomicHeuristic(const Environment &environment, double innerRadius, const Pose2 &goal, double resolution);
+        /** \brief The grid of cells of \e resolution; it is informative only if a blocked cluster spans
+            \e minClusterExtent metres or more (smaller ones cannot beat the Euclidean distance by much). */
+        HolonomicHeuristic(const Environment &environment, double innerRadius, const Pose2 &goal, double resolution,
+                           double minClusterExtent);
 
         /** \brief Lower-bound estimate of the axle path length from (x, y) to the goal; +inf when the
             goal is unreachable from there. */

@@ -7,7 +7,6 @@
 #include <map>
 #include <queue>
 
-#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/util/Exception.h>
 
@@ -27,10 +26,43 @@ namespace ompl_pushr::detail
             return buffer;
         }
 
-        /** One OMPL steering space per turning radius and gear set, shared by the robots that have them:
+        /** Least gap (metres) kept between two robots besides CLCBSParameters::footprintInflation: the
+            exact swept checks call a touch at zero distance clear up to rounding, while the plan
+            validator counts bodies closer than its contact tolerance (0.1 mm) as touching, so plans of
+            cars passing corner to corner on mirror-image arcs were rejected. */
+        constexpr double kRobotClearance = 1e-3;
+
+        /** What a footprint that collides at a pose hits: the workspace's edge, or the obstacle by its
+            index and geometry. */
+        std::string describeContact(const CollisionResult &contact, const Environment &environment)
+        {
+            char buffer[160];
+            switch (contact.contact)
+            {
+                case CollisionResult::Contact::CircleObstacle:
+                {
+                    const Circle &disc = environment.circleObstacles[contact.obstacleIndex];
+                    std::snprintf(buffer, sizeof(buffer), "overlaps obstacle %zu, the disc at (%.3f, %.3f) radius %.3f",
+                                  contact.obstacleIndex, disc.centerX, disc.centerY, disc.radius);
+                    return buffer;
+                }
+                case CollisionResult::Contact::BoxObstacle:
+                {
+                    const OrientedBox &box = environment.boxObstacles[contact.obstacleIndex];
+                    std::snprintf(buffer, sizeof(buffer),
+                                  "overlaps box obstacle %zu, centred at (%.3f, %.3f) with half extents %.3f x %.3f",
+                                  contact.obstacleIndex, box.centerX, box.centerY, box.halfLength, box.halfWidth);
+                    return buffer;
+                }
+                default:
+                    return "leaves the workspace";
+            }
+        }
+
+        /** One OMPL Reeds-Shepp space per turning radius, shared by the robots that have them:
             OMPL lists every live state space globally and each destructor searches that list, so a space
             per robot made 10,000 agents take half a minute to tear down. */
-        using SteeringSpaces = std::map<std::pair<double, bool>, std::shared_ptr<ompl::base::SE2StateSpace>>;
+        using SteeringSpaces = std::map<double, std::shared_ptr<ompl::base::ReedsSheppStateSpace>>;
 
         RobotPlanningModel makeRobotModel(const RobotModel &model, const SearchSettings &settings,
                                           SteeringSpaces &steeringSpaces)
@@ -64,17 +96,19 @@ namespace ompl_pushr::detail
             }
             const Footprint &footprint = model.footprint;
             robot.innerRadius = std::max(0.0, std::min({footprint.front, footprint.back, footprint.halfWidth}));
-            robot.robotInflation = parameters.footprintInflation;
+            robot.robotInflation = parameters.footprintInflation + 0.5 * kRobotClearance;
             robot.shotRadius = parameters.analyticExpansionFactor * footprint.length();
             robot.steeringHeuristicRange = parameters.steeringHeuristicRange * robot.turningRadius;
             robot.reedsShepp = model.allowReverse;
-            std::shared_ptr<ompl::base::SE2StateSpace> &steering =
-                steeringSpaces[{robot.turningRadius, robot.reedsShepp}];
-            if (!steering && robot.reedsShepp)
-                steering = std::make_shared<ompl::base::ReedsSheppStateSpace>(robot.turningRadius);
-            else if (!steering)
-                steering = std::make_shared<ompl::base::DubinsStateSpace>(robot.turningRadius, false);
-            robot.steering = steering;
+            // Forward-only robots steer with shortestDubinsCurve(): OMPL 1.5.2's Dubins solver aborts
+            // on nearly straight pairs.
+            if (robot.reedsShepp)
+            {
+                std::shared_ptr<ompl::base::ReedsSheppStateSpace> &steering = steeringSpaces[robot.turningRadius];
+                if (!steering)
+                    steering = std::make_shared<ompl::base::ReedsSheppStateSpace>(robot.turningRadius);
+                robot.steering = steering;
+            }
             return robot;
         }
 
@@ -203,6 +237,12 @@ namespace ompl_pushr::detail
         lowLevel_ = std::make_unique<SpaceTimeAStar>(settings_);
     }
 
+    namespace
+    {
+        /** Cells of one robot's holonomic grid at most (4 bytes each, one grid per robot). */
+        constexpr double kMaxHolonomicCells = 4.0e5;
+    }  // namespace
+
     const HolonomicHeuristic *PlanningContext::holonomic(int robot)
     {
         // Around point obstacles and inside a convex workspace the grid adds nothing to the
@@ -211,11 +251,21 @@ namespace ompl_pushr::detail
             return nullptr;
         if (!holonomic_[robot])
         {
-            const WorkspaceBounds &bounds = problem_.environment.bounds;
-            const double resolution =
-                std::max(settings_.xyResolution, std::sqrt(bounds.width() * bounds.height() / 1.0e6));
-            holonomic_[robot] = std::make_unique<HolonomicHeuristic>(problem_.environment, robots_[robot].innerRadius,
-                                                                     problem_.goals[robot], resolution);
+            // A cell is blocked only when one obstacle, grown by the inner radius, covers all of it, so
+            // cells must be a fraction of the smallest grown obstacle: walls made of rows of small discs
+            // (CSDO's rooms) then block a continuous band, where cells of a step length block nothing.
+            const Environment &environment = problem_.environment;
+            const double inner = robots_[robot].innerRadius;
+            double smallest = INFINITY;
+            for (const Circle &disc : environment.circleObstacles)
+                smallest = std::min(smallest, disc.radius + inner);
+            for (const OrientedBox &box : environment.boxObstacles)
+                smallest = std::min(smallest, std::min(box.halfLength, box.halfWidth) + inner);
+            const WorkspaceBounds &bounds = environment.bounds;
+            const double finest = std::sqrt(bounds.width() * bounds.height() / kMaxHolonomicCells);
+            const double resolution = std::max(finest, std::min(settings_.xyResolution, smallest / 3.0));
+            holonomic_[robot] = std::make_unique<HolonomicHeuristic>(environment, inner, problem_.goals[robot],
+                                                                     resolution, 5.0 * settings_.xyResolution);
         }
         return holonomic_[robot]->informative() ? holonomic_[robot].get() : nullptr;
     }
@@ -227,18 +277,15 @@ namespace ompl_pushr::detail
         for (int i = 0; i < n; ++i)
         {
             const Footprint &footprint = problem_.robots[i].footprint;
-            if (footprintCollides(footprint, problem_.starts[i], environment))
+            for (const bool start : {true, false})
             {
-                reason = InfeasibilityReason::InvalidStart;
-                message = "robot " + std::to_string(i) + ": start " + describe(problem_.starts[i]) +
-                          " collides with an obstacle or leaves the workspace";
-                return false;
-            }
-            if (footprintCollides(footprint, problem_.goals[i], environment))
-            {
-                reason = InfeasibilityReason::InvalidGoal;
-                message = "robot " + std::to_string(i) + ": goal " + describe(problem_.goals[i]) +
-                          " collides with an obstacle or leaves the workspace";
+                const Pose2 &pose = start ? problem_.starts[i] : problem_.goals[i];
+                const CollisionResult contact = collide(footprint, pose, environment);
+                if (!contact.collision)
+                    continue;
+                reason = start ? InfeasibilityReason::InvalidStart : InfeasibilityReason::InvalidGoal;
+                message = "robot " + std::to_string(i) + ": " + (start ? "start " : "goal ") + describe(pose) + " " +
+                          describeContact(contact, environment);
                 return false;
             }
         }
@@ -370,7 +417,7 @@ namespace ompl_pushr::detail
         Environment environment = problem_.environment;
         // Both footprints are inflated in robot-robot checks; the searching robot's obstacle check
         // uses its plain footprint, so the parked one carries both margins.
-        const double inflation = 2.0 * settings_.parameters.footprintInflation;
+        const double inflation = 2.0 * settings_.parameters.footprintInflation + kRobotClearance;
         for (const int agent : parkedAtStart)
             environment.boxObstacles.push_back(
                 problem_.robots[agent].footprint.inflated(inflation).at(problem_.starts[agent]));

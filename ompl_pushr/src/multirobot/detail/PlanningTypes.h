@@ -36,7 +36,8 @@ namespace ompl_pushr::detail
         double robotInflation{0.0};          ///< footprint inflation in robot-robot checks
         double shotRadius{0.0};              ///< analytic expansion is tried closer than this to the goal
         double steeringHeuristicRange{0.0};  ///< the steering distance is evaluated closer than this
-        /** \brief Reeds-Shepp (reverse allowed) or Dubins space of the robot's radius. */
+        /** \brief Reeds-Shepp space of the robot's radius (reverse allowed; forward-only robots steer
+            with shortestDubinsCurve() and leave this empty). */
         std::shared_ptr<ompl::base::SE2StateSpace> steering;
         bool reedsShepp{false};
 

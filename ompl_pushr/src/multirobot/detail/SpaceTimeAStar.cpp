@@ -4,8 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
+
+#include "ompl_pushr/state_spaces/DubinsCurve.h"
 
 namespace ob = ompl::base;
 
@@ -35,6 +36,14 @@ namespace ompl_pushr::detail
             double length;
         };
 
+        Pose2 poseOf(const ob::State *state)
+        {
+            const auto *se2 = state->as<ob::SE2StateSpace::StateType>();
+            return {se2->getX(), se2->getY(), se2->getYaw()};
+        }
+
+        /** The steering curve from \e from to \e to in pieces: Reeds-Shepp from OMPL, forward-only from
+            shortestDubinsCurve() (OMPL 1.5.2's Dubins solver aborts on nearly straight pairs). */
         int collectSegments(const RobotPlanningModel &robot, const ob::State *from, const ob::State *to,
                             ShotSegment (&segments)[5])
         {
@@ -58,19 +67,12 @@ namespace ompl_pushr::detail
             }
             else
             {
-                const auto *space = static_cast<const ob::DubinsStateSpace *>(robot.steering.get());
-                const ob::DubinsStateSpace::DubinsPath path = space->dubins(from, to);
-                for (int i = 0; i < 3; ++i)
-                {
-                    const double length = path.length_[i] * radius;
-                    if (std::abs(length) < 1e-9)
-                        continue;
-                    const double curvature =
-                        path.type_[i] == ob::DubinsStateSpace::DUBINS_LEFT
-                            ? 1.0 / radius
-                            : (path.type_[i] == ob::DubinsStateSpace::DUBINS_RIGHT ? -1.0 / radius : 0.0);
-                    segments[count++] = {curvature, length};
-                }
+                const DubinsCurve curve = shortestDubinsCurve(poseOf(from), poseOf(to), radius);
+                if (!std::isfinite(curve.length()))
+                    return -1;
+                for (const CurveSegment &segment : curve.segments(radius))
+                    if (std::abs(segment.length) >= 1e-9)
+                        segments[count++] = {curvatureOf(segment.kind, radius), segment.length};
             }
             return count;
         }
@@ -256,8 +258,16 @@ namespace ompl_pushr::detail
             return 0.0;
         if (cached != nullptr && !std::isnan(cached->steeringDistance))
             return cached->steeringDistance;
-        setSE2(from_, x, y, yaw);
-        const double distance = query_->robot->steering->distance(from_, to_);
+        const RobotPlanningModel &robot = *query_->robot;
+        double distance;
+        if (robot.reedsShepp)
+        {
+            setSE2(from_, x, y, yaw);
+            distance = robot.steering->distance(from_, to_);
+        }
+        else
+            distance =
+                robot.turningRadius * shortestDubinsCurve({x, y, yaw}, query_->goal, robot.turningRadius).length();
         if (cached != nullptr)
             cached->steeringDistance = distance;
         return distance;
@@ -274,6 +284,8 @@ namespace ompl_pushr::detail
         setSE2(from_, node.x, node.y, node.yaw);
         ShotSegment segments[5];
         const int segmentCount = collectSegments(robot, from_, to_, segments);
+        if (segmentCount < 0)
+            return false;
 
         // Steps of at most one step length, whole segments each (so every step is one arc or one
         // straight, which is what a trajectory point promises).
