@@ -23,8 +23,8 @@ namespace
         MultiRobotProblem problem;
         problem.environment.bounds = {0.0, 0.0, 40.0, 30.0};
         problem.environment.boundsPolicy = BoundsPolicy::ReferencePointOnly;
-        for (double x = 0.0; x <= 40.0; x += 1.0)
-            problem.environment.circleObstacles.push_back({x <= 17.0 ? x : x + 0.6, 15.0, 0.5});
+        for (double x = 0.0; x <= 37.0; x += 1.0)
+            problem.environment.circleObstacles.push_back({x <= 17.0 ? x : x + 3.6, 15.0, 0.5});
         RobotModel car;
         car.wheelbase = 2.0;
         car.maxSteering = std::atan(2.0 / 3.0);
