@@ -39,8 +39,9 @@ namespace ompl_pushr::detail
             return verdict;
         }
 
-        /** The constraint tree; where it stalls (CLCBSParameters::priorityAfterExpansions), the
-            priority-based search, and if that finds nothing the constraint tree without a budget. */
+        /** The constraint tree; where it stalls (CLCBSParameters::priorityAfterExpansions) or runs dry,
+            the priority-based search; if that finds nothing, the stalled constraint tree again without a
+            budget (a dry one's failure stands). */
         GroupResult searchGroup(PlanningContext &context, const std::vector<int> &group,
                                 const StaticObstacleIndex &obstacles, const MovingObstacles &moving,
                                 const ompl::base::PlannerTerminationCondition &ptc)
@@ -50,10 +51,16 @@ namespace ompl_pushr::detail
             if (budget == 0 || group.size() < 2)
                 return searchConstraintTree(context, group, obstacles, moving, 0, ptc);
             GroupResult result = searchConstraintTree(context, group, obstacles, moving, budget, ptc);
-            if (result.status != GroupResult::Status::OutOfBudget)
+            if (result.status != GroupResult::Status::OutOfBudget && result.status != GroupResult::Status::Failed)
                 return result;
-            result = searchPriorityTree(context, group, obstacles, moving, parameters.priorityNodeBudget, ptc);
-            if (result.status == GroupResult::Status::Solved || result.status == GroupResult::Status::Timeout)
+            // A tree that ran dry proves nothing either (its constraints are windows, not a complete
+            // split): an ordering may still get every robot through.
+            const bool ranDry = result.status == GroupResult::Status::Failed;
+            GroupResult ordered =
+                searchPriorityTree(context, group, obstacles, moving, parameters.priorityNodeBudget, ptc);
+            if (ordered.status == GroupResult::Status::Solved || ordered.status == GroupResult::Status::Timeout)
+                return ordered;
+            if (ranDry)
                 return result;
             return searchConstraintTree(context, group, obstacles, moving, 0, ptc);
         }
@@ -78,7 +85,8 @@ namespace ompl_pushr::detail
 
         std::string message;
         if (!context.checkFeasible(reason, message))
-            return finish(PlanningStatus::Infeasible, message);
+            return finish(reason == InfeasibilityReason::None ? PlanningStatus::Timeout : PlanningStatus::Infeasible,
+                          message);
 
         const int robots = context.robotCount();
         std::vector<std::shared_ptr<const AgentPath>> paths(robots);

@@ -32,6 +32,25 @@ namespace ompl_pushr::detail
             cars passing corner to corner on mirror-image arcs were rejected. */
         constexpr double kRobotClearance = 1e-3;
 
+        /** A least gap between a robot and an obstacle, twice the plan validator's contact tolerance
+            (PlanValidatorOptions::contactTolerance, 0.1 mm): a car that passed an obstacle disc at a
+            distance of rounding size was rejected for the same reason (CSDO's
+            map100by100/agents25/obstacle ex3, robot 22). The search's obstacles are grown by it. */
+        constexpr double kObstacleClearance = 2e-4;  // 0.2 mm: the message of checkFeasible() says so
+
+        /** \e environment with every obstacle grown by kObstacleClearance (boxes as rectangles). */
+        Environment grownByClearance(Environment environment)
+        {
+            for (Circle &disc : environment.circleObstacles)
+                disc.radius += kObstacleClearance;
+            for (OrientedBox &box : environment.boxObstacles)
+            {
+                box.halfLength += kObstacleClearance;
+                box.halfWidth += kObstacleClearance;
+            }
+            return environment;
+        }
+
         /** What a footprint that collides at a pose hits: the workspace's edge, or the obstacle by its
             index and geometry. */
         std::string describeContact(const CollisionResult &contact, const Environment &environment)
@@ -228,7 +247,7 @@ namespace ompl_pushr::detail
             robots_.push_back(makeRobotModel(model, settings_, steeringSpaces));
             queryReach_ = std::max(queryReach_, settings_.stepLength + bodyRadius(model.footprint, 0.0));
         }
-        obstacles_ = std::make_unique<StaticObstacleIndex>(environment, queryReach_);
+        obstacles_ = std::make_unique<StaticObstacleIndex>(grownByClearance(environment), queryReach_);
         holonomic_.resize(robots_.size());
         // About 64 MB of pose caches in all (40 bytes a pose), at most 10 MB a robot.
         const std::size_t cacheSlots = std::min<std::size_t>(1 << 18, (std::size_t(64) << 20) / 40 / robots_.size());
@@ -280,13 +299,27 @@ namespace ompl_pushr::detail
             for (const bool start : {true, false})
             {
                 const Pose2 &pose = start ? problem_.starts[i] : problem_.goals[i];
+                const std::string which =
+                    "robot " + std::to_string(i) + ": " + (start ? "start " : "goal ") + describe(pose) + " ";
                 const CollisionResult contact = collide(footprint, pose, environment);
-                if (!contact.collision)
-                    continue;
-                reason = start ? InfeasibilityReason::InvalidStart : InfeasibilityReason::InvalidGoal;
-                message = "robot " + std::to_string(i) + ": " + (start ? "start " : "goal ") + describe(pose) + " " +
-                          describeContact(contact, environment);
-                return false;
+                if (contact.collision)
+                {
+                    reason = start ? InfeasibilityReason::InvalidStart : InfeasibilityReason::InvalidGoal;
+                    message = which + describeContact(contact, environment);
+                    return false;
+                }
+                // Clear, but closer than the search keeps to obstacles: not infeasible, not plannable
+                // here either (reason None: the caller reports it as giving up).
+                const CollisionResult near = collide(footprint, pose, grownByClearance(environment));
+                if (near.contact == CollisionResult::Contact::CircleObstacle ||
+                    near.contact == CollisionResult::Contact::BoxObstacle)
+                {
+                    reason = InfeasibilityReason::None;
+                    message = which + "comes within 0.2 mm of an obstacle, closer than the search keeps (" +
+                              describeContact(near, environment).substr(std::string("overlaps ").size()) +
+                              "); not planned";
+                    return false;
+                }
             }
         }
         const double inflation = settings_.parameters.footprintInflation;
@@ -414,7 +447,7 @@ namespace ompl_pushr::detail
     std::unique_ptr<StaticObstacleIndex> PlanningContext::obstaclesWithStarts(
         const std::vector<int> &parkedAtStart) const
     {
-        Environment environment = problem_.environment;
+        Environment environment = grownByClearance(problem_.environment);
         // Both footprints are inflated in robot-robot checks; the searching robot's obstacle check
         // uses its plain footprint, so the parked one carries both margins.
         const double inflation = 2.0 * settings_.parameters.footprintInflation + kRobotClearance;

@@ -35,7 +35,9 @@ namespace ompl_pushr::detail
         PlanningContext(const MultiRobotProblem &problem, const CLCBSParameters &parameters, const char *who);
 
         /** \brief Start, goal and pairwise checks, and grid reachability: returns false with the reason
-            and a message when the problem is infeasible. */
+            and a message when the problem is infeasible, or with reason None when a start or goal is
+            clear of the obstacles but closer to one than the search keeps (0.2 mm; not plannable, not
+            proven infeasible either). */
         bool checkFeasible(InfeasibilityReason &reason, std::string &message);
 
         /** \brief The agents in planning order split into groups of about \e groupSize (0 = one group
