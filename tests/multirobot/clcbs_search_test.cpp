@@ -344,11 +344,12 @@ TEST_F(CLCBSSearchTest, GivingUpIsNotInfeasible)
     EXPECT_NE(solution.message.find("unknown"), std::string::npos) << solution.message;
 }
 
-// The swept checks are exact: a car that starts 1 mm beside an obstacle and drives past it takes the
-// straight path; 1 mm of overlap forces a detour that keeps clear of it.
+// The swept checks are exact up to the 0.2 mm the search keeps from obstacles (twice the plan
+// validator's contact tolerance): a car that starts 1 mm beside an obstacle and drives past it takes the
+// straight path; 0.1 mm of clearance or 1 mm of overlap forces a detour that keeps clear of it.
 TEST_F(CLCBSSearchTest, OneMillimetreDecidesBetweenTheStraightPathAndADetour)
 {
-    for (const double clearance : {1e-3, -1e-3})
+    for (const double clearance : {1e-3, 1e-4, -1e-3})
     {
         MultiRobotProblem problem = test::mushrArena({{1.0, 3.0, 0.0}}, {{3.0, 3.0, 0.0}});
         const Footprint &car = problem.robots[0].footprint;
@@ -359,7 +360,7 @@ TEST_F(CLCBSSearchTest, OneMillimetreDecidesBetweenTheStraightPathAndADetour)
         const MultiRobotSolution solution = CLCBSSearch(problem).solve(30.0);
         ASSERT_EQ(solution.status, PlanningStatus::Solved) << clearance << ": " << solution.message;
         EXPECT_TRUE(validatePlan(problem, solution.trajectories).valid) << clearance;
-        if (clearance > 0.0)
+        if (clearance > 5e-4)
             EXPECT_NEAR(solution.cost, 2.0, 1e-9);  // ten straight steps of 0.2 m
         else
             EXPECT_GT(solution.cost, 2.0 + 1e-6);
@@ -376,9 +377,25 @@ TEST_F(CLCBSSearchTest, OneMillimetreDecidesBetweenTheStraightPathAndADetour)
                     least = std::min(
                         least, signedDistance(car.at(poseAlongArc(trajectory[k].pose, *motion, sample / 200.0)), disc));
         }
-        EXPECT_GT(least, 0.0) << clearance;
+        EXPECT_GT(least, 2e-4 - 1e-9) << clearance;
         EXPECT_LE(least, 1e-3 + 1e-9) << clearance;  // it does pass the start's disc at 1 mm
     }
+}
+
+// A start clear of an obstacle but inside the search's 0.2 mm margin cannot be planned from, and is not
+// proven infeasible either: the answer is "not planned" (a timeout status) naming the obstacle.
+TEST_F(CLCBSSearchTest, StartInsideTheClearanceMarginIsNotPlannedNorInfeasible)
+{
+    MultiRobotProblem problem = test::mushrArena({{1.0, 3.0, 0.0}}, {{3.0, 3.0, 0.0}});
+    const double radius = 0.05;
+    problem.environment.circleObstacles = {{1.1, 3.0 + problem.robots[0].footprint.halfWidth + radius + 1e-4, radius}};
+    CLCBSSearch search(problem);
+    const MultiRobotSolution solution = search.solve(30.0);
+    EXPECT_EQ(solution.status, PlanningStatus::Timeout) << solution.message;
+    EXPECT_EQ(search.infeasibilityReason(), InfeasibilityReason::None);
+    EXPECT_NE(solution.message.find("robot 0: start"), std::string::npos) << solution.message;
+    EXPECT_NE(solution.message.find("within 0.2 mm of an obstacle"), std::string::npos) << solution.message;
+    EXPECT_NE(solution.message.find("obstacle 0, the disc at (1.100, "), std::string::npos) << solution.message;
 }
 
 TEST_F(CLCBSSearchTest, TimeLimitIsHonoured)
