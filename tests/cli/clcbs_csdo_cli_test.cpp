@@ -224,8 +224,8 @@ TEST_F(ClcbsCsdoCommand, DoorIsCrossedOneCarAtATime)
 }
 
 // Infeasible only with a true reason: a start on an obstacle names that obstacle; a goal inside a
-// closed ring of discs is proven unreachable on the grid, one behind a door narrower than the car by an
-// exhaustive search; nothing is written any time.
+// closed ring of discs is proven unreachable on the grid, one behind a door narrower than the car by a
+// search of its motions alone that runs out of states; nothing is written any time.
 TEST_F(ClcbsCsdoCommand, InfeasibleOnlyWithATrueReason)
 {
     const std::vector<Agent> agents = {{{5.0, 5.0, 0.0}, {30.0, 30.0, 0.0}}, {{5.0, 30.0, 0.0}, {30.0, 5.0, 0.0}}};
@@ -254,7 +254,7 @@ TEST_F(ClcbsCsdoCommand, InfeasibleOnlyWithATrueReason)
     EXPECT_FALSE(fs::exists(file("s.yaml")));
 
     // The same ring with a door 1.9 m wide: the axle's grid finds a way in, the 2 m wide car does not,
-    // and only an exhaustive search of its motions alone shows it.
+    // and only a search of its motions alone that runs out of states shows it.
     std::vector<Disc> narrow;
     for (int k = 0; k < 32; ++k)
         if (k != 16 && k != 17)
@@ -264,6 +264,6 @@ TEST_F(ClcbsCsdoCommand, InfeasibleOnlyWithATrueReason)
     EXPECT_EQ(door.exitCode, 3) << door.out << door.err;
     EXPECT_EQ(door.json()["status"], "infeasible");
     const std::string doorMessage = door.json()["message"];
-    EXPECT_NE(doorMessage.find("robot 0: unreachable alone: an exhaustive search"), std::string::npos) << doorMessage;
+    EXPECT_NE(doorMessage.find("robot 0: unreachable alone on the search's motion lattice"), std::string::npos) << doorMessage;
     EXPECT_FALSE(fs::exists(file("s.yaml")));
 }

@@ -14,7 +14,7 @@ namespace ompl_pushr
         None,          ///< not infeasible
         InvalidStart,  ///< a start collides, leaves the workspace or overlaps another start
         InvalidGoal,   ///< a goal collides, leaves the workspace or overlaps another goal
-        Unreachable,   ///< a goal cannot be reached (proved on the obstacle grid, or by an exhaustive search alone)
+        Unreachable,   ///< a goal cannot be reached (proved on the obstacle grid, or the robot's search alone ran out of states)
     };
 
     /** \brief The I/O-free core of CL-CBS (Wen, Liu, Li, "CL-MAPF: Multi-Agent Path Finding for

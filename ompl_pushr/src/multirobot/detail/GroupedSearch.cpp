@@ -1,5 +1,7 @@
 #include "GroupedSearch.h"
 
+#include <cstdio>
+
 #include "ConstraintTreeSearch.h"
 #include "PriorityTreeSearch.h"
 
@@ -7,6 +9,14 @@ namespace ompl_pushr::detail
 {
     namespace
     {
+        /** \e metres as "2.118 m". */
+        std::string formatMetres(double metres)
+        {
+            char buffer[32];
+            std::snprintf(buffer, sizeof(buffer), "%.3f m", metres);
+            return buffer;
+        }
+
         struct AloneVerdict
         {
             LowLevelOutcome outcome{LowLevelOutcome::Found};  ///< Exhausted: \e robot is unreachable alone
@@ -15,7 +25,8 @@ namespace ompl_pushr::detail
         };
 
         /** Plans each of \e robots alone in the static world (no other robot, no constraint) until
-            one exhausts its search (proven unreachable), stops at its node limit (unknown) or the
+            one runs out of states (unreachable on the search's lattice of motions, up to its closed-set
+            cells), stops at its node limit (unknown) or the
             termination condition fires; Found if all of them reach their goals. */
         AloneVerdict searchAlone(PlanningContext &context, const std::vector<int> &robots,
                                  const ompl::base::PlannerTerminationCondition &ptc)
@@ -150,10 +161,11 @@ namespace ompl_pushr::detail
                 reason = InfeasibilityReason::Unreachable;
                 return finish(PlanningStatus::Infeasible,
                               "robot " + std::to_string(verdict.robot) +
-                                  ": unreachable alone: an exhaustive search of its motions (" +
-                                  std::to_string(verdict.expansions) +
-                                  " expansions, no other robot) found no way "
-                                  "to its goal");
+                                  ": unreachable alone on the search's motion lattice: a search of its motions "
+                                  "(steps of " +
+                                  formatMetres(context.settings().stepLength) +
+                                  ", one state per closed-set cell, no other robot) ran out of states after " +
+                                  std::to_string(verdict.expansions) + " expansions");
             }
             const std::string excuse = verdict.outcome == LowLevelOutcome::NodeLimit
                                            ? "; robot " + std::to_string(verdict.robot) +
