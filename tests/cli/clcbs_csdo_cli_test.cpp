@@ -264,6 +264,7 @@ TEST_F(ClcbsCsdoCommand, InfeasibleOnlyWithATrueReason)
     EXPECT_EQ(door.exitCode, 3) << door.out << door.err;
     EXPECT_EQ(door.json()["status"], "infeasible");
     const std::string doorMessage = door.json()["message"];
-    EXPECT_NE(doorMessage.find("robot 0: unreachable alone on the search's motion lattice"), std::string::npos) << doorMessage;
+    EXPECT_NE(doorMessage.find("robot 0: unreachable alone on the search's motion lattice"), std::string::npos)
+        << doorMessage;
     EXPECT_FALSE(fs::exists(file("s.yaml")));
 }
