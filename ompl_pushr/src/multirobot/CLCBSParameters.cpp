@@ -19,9 +19,10 @@ namespace ompl_pushr
         parameters.constraintSteps = 2;
         parameters.batchSize = 10;
         parameters.heuristicWeight = 1.5;
-        // Measured on CSDO's room maps (benchmarks/clcbs_suite/README.md): the priority-based search
-        // resolves doors where the constraint tree stalls, and leaves instances it does not need alone.
-        parameters.priorityAfterExpansions = 50;
+        // Measured on CSDO's benchmark (benchmarks/clcbs_suite/README.md): the priority-based search
+        // resolves doors where the constraint tree stalls; after 10 expansions it solves the same 342
+        // of 350 as after 50 in three quarters of the time, and CL-CBS's suite is unchanged.
+        parameters.priorityAfterExpansions = 10;
         return parameters;
     }
 

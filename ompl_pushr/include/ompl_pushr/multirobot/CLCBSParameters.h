@@ -79,7 +79,7 @@ namespace ompl_pushr
         /** \brief The original CL-CBS benchmark configuration (APRIL-ZJU/CL-CBS src/config.yaml):
             penalties turning 1.5, reversing 2.0, change of direction 2.0, no hard-turning penalty,
             constraints of 2 steps, batches of 10, and the heuristic weight and the priority-based
-            search after 50 constraint-tree expansions that this implementation is benchmarked with. */
+            search after 10 constraint-tree expansions that this implementation is benchmarked with. */
         static CLCBSParameters originalBenchmark();
 
         /** \brief An empty string if every value is usable, else what is wrong (first problem). */
