@@ -200,6 +200,40 @@ TEST_F(CLCBSSearchTest, ForwardOnlyRobotMatchesExhaustiveSearch)
     expectOptimal(tinyProblem(false, {{1, 1}, {1, 1}, {1, 1}, {0, 1}, {-1, 1}}));
 }
 
+// Pose pairs on which OMPL 1.5.2's Dubins solver aborts the process (an assertion after it snaps an arc of
+// almost 2 pi to 0; tests/state_spaces/DubinsCurveTest.cpp): a forward-only car whose heuristic and
+// analytic shot meet such a pair at the start must plan the nearly straight path, not abort.
+TEST_F(CLCBSSearchTest, ForwardOnlyShotOnANearlyStraightPairDoesNotAbort)
+{
+    const Pose2 pairs[][2] = {{{1.0718138484720618, -0.069241188516374619, -0.72918962551151589},
+                               {64.238319261744039, -56.505962568392185, -0.7291791278221601}},
+                              {{-2.6790603245550049, 0.45700973314867444, 2.36623728295723},
+                               {-5.9707822714480923, 3.6832739287518712, 2.3662276209006246}},
+                              {{1.1764870198688226, -2.0303829727566356, -1.0543247408555638},
+                               {8.195862954888689, -14.39092255730672, -1.0543662423521309}}};
+    for (const auto &pair : pairs)
+    {
+        MultiRobotProblem problem = tinyProblem(false, {});
+        problem.environment.bounds = {std::min(pair[0].x, pair[1].x) - 5.0, std::min(pair[0].y, pair[1].y) - 5.0,
+                                      std::max(pair[0].x, pair[1].x) + 5.0, std::max(pair[0].y, pair[1].y) + 5.0};
+        problem.starts = {pair[0]};
+        problem.goals = {pair[1]};
+        const double gap = std::hypot(pair[1].x - pair[0].x, pair[1].y - pair[0].y);
+        CLCBSParameters parameters;
+        // The steering term everywhere and the shot from the start itself.
+        parameters.steeringHeuristicRange = INFINITY;
+        parameters.analyticExpansionFactor = 2.0 * gap / problem.robots[0].footprint.length();
+        const MultiRobotSolution solution = CLCBSSearch(problem, parameters).solve(30.0);
+        ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
+        EXPECT_TRUE(validatePlan(problem, solution.trajectories).valid);
+        // The shot is the nearly straight Dubins curve: barely longer than the gap.
+        EXPECT_NEAR(solution.cost, gap, 1e-3 * gap);
+        const Pose2 &end = solution.trajectories[0].back().pose;
+        EXPECT_NEAR(end.x, pair[1].x, 1e-6);
+        EXPECT_NEAR(end.y, pair[1].y, 1e-6);
+    }
+}
+
 TEST_F(CLCBSSearchTest, HeadOnSwapOfTwoCarsIsSolvedAndValid)
 {
     MultiRobotProblem problem =
@@ -295,11 +329,27 @@ TEST_F(CLCBSSearchTest, InfeasibleProblemsAreReportedNotSearched)
     expectInfeasible(walledOff, InfeasibilityReason::Unreachable);
 }
 
-// The swept checks are exact: a car that starts 1 mm beside an obstacle and drives past it takes the
-// straight path; 1 mm of overlap forces a detour that keeps clear of it.
+// A search that gives up proves nothing: a robot whose search alone stops at its node limit is
+// reported as a timeout (unknown), never as infeasible.
+TEST_F(CLCBSSearchTest, GivingUpIsNotInfeasible)
+{
+    const MultiRobotProblem problem = test::crossing(2, 1.5);
+    CLCBSParameters parameters;
+    parameters.lowLevelNodeLimit = 3;
+    CLCBSSearch search(problem, parameters);
+    const MultiRobotSolution solution = search.solve(20.0);
+    EXPECT_EQ(solution.status, PlanningStatus::Timeout) << solution.message;
+    EXPECT_EQ(search.infeasibilityReason(), InfeasibilityReason::None);
+    EXPECT_NE(solution.message.find("node limit"), std::string::npos) << solution.message;
+    EXPECT_NE(solution.message.find("unknown"), std::string::npos) << solution.message;
+}
+
+// The swept checks are exact up to the 0.2 mm the search keeps from obstacles (twice the plan
+// validator's contact tolerance): a car that starts 1 mm beside an obstacle and drives past it takes the
+// straight path; 0.1 mm of clearance or 1 mm of overlap forces a detour that keeps clear of it.
 TEST_F(CLCBSSearchTest, OneMillimetreDecidesBetweenTheStraightPathAndADetour)
 {
-    for (const double clearance : {1e-3, -1e-3})
+    for (const double clearance : {1e-3, 1e-4, -1e-3})
     {
         MultiRobotProblem problem = test::mushrArena({{1.0, 3.0, 0.0}}, {{3.0, 3.0, 0.0}});
         const Footprint &car = problem.robots[0].footprint;
@@ -310,7 +360,7 @@ TEST_F(CLCBSSearchTest, OneMillimetreDecidesBetweenTheStraightPathAndADetour)
         const MultiRobotSolution solution = CLCBSSearch(problem).solve(30.0);
         ASSERT_EQ(solution.status, PlanningStatus::Solved) << clearance << ": " << solution.message;
         EXPECT_TRUE(validatePlan(problem, solution.trajectories).valid) << clearance;
-        if (clearance > 0.0)
+        if (clearance > 5e-4)
             EXPECT_NEAR(solution.cost, 2.0, 1e-9);  // ten straight steps of 0.2 m
         else
             EXPECT_GT(solution.cost, 2.0 + 1e-6);
@@ -327,9 +377,25 @@ TEST_F(CLCBSSearchTest, OneMillimetreDecidesBetweenTheStraightPathAndADetour)
                     least = std::min(
                         least, signedDistance(car.at(poseAlongArc(trajectory[k].pose, *motion, sample / 200.0)), disc));
         }
-        EXPECT_GT(least, 0.0) << clearance;
+        EXPECT_GT(least, 2e-4 - 1e-9) << clearance;
         EXPECT_LE(least, 1e-3 + 1e-9) << clearance;  // it does pass the start's disc at 1 mm
     }
+}
+
+// A start clear of an obstacle but inside the search's 0.2 mm margin cannot be planned from, and is not
+// proven infeasible either: the answer is "not planned" (a timeout status) naming the obstacle.
+TEST_F(CLCBSSearchTest, StartInsideTheClearanceMarginIsNotPlannedNorInfeasible)
+{
+    MultiRobotProblem problem = test::mushrArena({{1.0, 3.0, 0.0}}, {{3.0, 3.0, 0.0}});
+    const double radius = 0.05;
+    problem.environment.circleObstacles = {{1.1, 3.0 + problem.robots[0].footprint.halfWidth + radius + 1e-4, radius}};
+    CLCBSSearch search(problem);
+    const MultiRobotSolution solution = search.solve(30.0);
+    EXPECT_EQ(solution.status, PlanningStatus::Timeout) << solution.message;
+    EXPECT_EQ(search.infeasibilityReason(), InfeasibilityReason::None);
+    EXPECT_NE(solution.message.find("robot 0: start"), std::string::npos) << solution.message;
+    EXPECT_NE(solution.message.find("within 0.2 mm of an obstacle"), std::string::npos) << solution.message;
+    EXPECT_NE(solution.message.find("obstacle 0, the disc at (1.100, "), std::string::npos) << solution.message;
 }
 
 TEST_F(CLCBSSearchTest, TimeLimitIsHonoured)

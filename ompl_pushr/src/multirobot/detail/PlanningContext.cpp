@@ -7,7 +7,6 @@
 #include <map>
 #include <queue>
 
-#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/util/Exception.h>
 
@@ -27,10 +26,62 @@ namespace ompl_pushr::detail
             return buffer;
         }
 
-        /** One OMPL steering space per turning radius and gear set, shared by the robots that have them:
+        /** Least gap (metres) kept between two robots besides CLCBSParameters::footprintInflation: the
+            exact swept checks call a touch at zero distance clear up to rounding, while the plan
+            validator counts bodies closer than its contact tolerance (0.1 mm) as touching, so plans of
+            cars passing corner to corner on mirror-image arcs were rejected. */
+        constexpr double kRobotClearance = 1e-3;
+
+        /** A least gap between a robot and an obstacle, twice the plan validator's contact tolerance
+            (PlanValidatorOptions::contactTolerance, 0.1 mm): a car that passed an obstacle disc at a
+            distance of rounding size was rejected for the same reason (CSDO's
+            map100by100/agents25/obstacle ex3, robot 22). The search's obstacles are grown by it. */
+        constexpr double kObstacleClearance = 2e-4;  // 0.2 mm: the message of checkFeasible() says so
+
+        /** \e environment with every obstacle grown by kObstacleClearance (boxes as rectangles). */
+        Environment grownByClearance(Environment environment)
+        {
+            for (Circle &disc : environment.circleObstacles)
+                disc.radius += kObstacleClearance;
+            for (OrientedBox &box : environment.boxObstacles)
+            {
+                box.halfLength += kObstacleClearance;
+                box.halfWidth += kObstacleClearance;
+            }
+            return environment;
+        }
+
+        /** What a footprint that collides at a pose hits: the workspace's edge, or the obstacle by its
+            index and geometry. */
+        std::string describeContact(const CollisionResult &contact, const Environment &environment)
+        {
+            char buffer[160];
+            switch (contact.contact)
+            {
+                case CollisionResult::Contact::CircleObstacle:
+                {
+                    const Circle &disc = environment.circleObstacles[contact.obstacleIndex];
+                    std::snprintf(buffer, sizeof(buffer), "overlaps obstacle %zu, the disc at (%.3f, %.3f) radius %.3f",
+                                  contact.obstacleIndex, disc.centerX, disc.centerY, disc.radius);
+                    return buffer;
+                }
+                case CollisionResult::Contact::BoxObstacle:
+                {
+                    const OrientedBox &box = environment.boxObstacles[contact.obstacleIndex];
+                    std::snprintf(buffer, sizeof(buffer),
+                                  "overlaps box obstacle %zu, centred at (%.3f, %.3f) with half extents %.3f x %.3f",
+                                  contact.obstacleIndex, box.centerX, box.centerY, box.halfLength, box.halfWidth);
+                    return buffer;
+                }
+                default:
+                    return "leaves the workspace";
+            }
+        }
+
+        /** One OMPL Reeds-Shepp space per turning radius, shared by the robots that have them:
             OMPL lists every live state space globally and each destructor searches that list, so a space
             per robot made 10,000 agents take half a minute to tear down. */
-        using SteeringSpaces = std::map<std::pair<double, bool>, std::shared_ptr<ompl::base::SE2StateSpace>>;
+        using SteeringSpaces = std::map<double, std::shared_ptr<ompl::base::ReedsSheppStateSpace>>;
 
         RobotPlanningModel makeRobotModel(const RobotModel &model, const SearchSettings &settings,
                                           SteeringSpaces &steeringSpaces)
@@ -64,17 +115,19 @@ namespace ompl_pushr::detail
             }
             const Footprint &footprint = model.footprint;
             robot.innerRadius = std::max(0.0, std::min({footprint.front, footprint.back, footprint.halfWidth}));
-            robot.robotInflation = parameters.footprintInflation;
+            robot.robotInflation = parameters.footprintInflation + 0.5 * kRobotClearance;
             robot.shotRadius = parameters.analyticExpansionFactor * footprint.length();
             robot.steeringHeuristicRange = parameters.steeringHeuristicRange * robot.turningRadius;
             robot.reedsShepp = model.allowReverse;
-            std::shared_ptr<ompl::base::SE2StateSpace> &steering =
-                steeringSpaces[{robot.turningRadius, robot.reedsShepp}];
-            if (!steering && robot.reedsShepp)
-                steering = std::make_shared<ompl::base::ReedsSheppStateSpace>(robot.turningRadius);
-            else if (!steering)
-                steering = std::make_shared<ompl::base::DubinsStateSpace>(robot.turningRadius, false);
-            robot.steering = steering;
+            // Forward-only robots steer with shortestDubinsCurve(): OMPL 1.5.2's Dubins solver aborts
+            // on nearly straight pairs.
+            if (robot.reedsShepp)
+            {
+                std::shared_ptr<ompl::base::ReedsSheppStateSpace> &steering = steeringSpaces[robot.turningRadius];
+                if (!steering)
+                    steering = std::make_shared<ompl::base::ReedsSheppStateSpace>(robot.turningRadius);
+                robot.steering = steering;
+            }
             return robot;
         }
 
@@ -194,7 +247,7 @@ namespace ompl_pushr::detail
             robots_.push_back(makeRobotModel(model, settings_, steeringSpaces));
             queryReach_ = std::max(queryReach_, settings_.stepLength + bodyRadius(model.footprint, 0.0));
         }
-        obstacles_ = std::make_unique<StaticObstacleIndex>(environment, queryReach_);
+        obstacles_ = std::make_unique<StaticObstacleIndex>(grownByClearance(environment), queryReach_);
         holonomic_.resize(robots_.size());
         // About 64 MB of pose caches in all (40 bytes a pose), at most 10 MB a robot.
         const std::size_t cacheSlots = std::min<std::size_t>(1 << 18, (std::size_t(64) << 20) / 40 / robots_.size());
@@ -202,6 +255,12 @@ namespace ompl_pushr::detail
             poseCaches_.push_back(std::make_unique<PoseCache>(cacheSlots));
         lowLevel_ = std::make_unique<SpaceTimeAStar>(settings_);
     }
+
+    namespace
+    {
+        /** Cells of one robot's holonomic grid at most (4 bytes each, one grid per robot). */
+        constexpr double kMaxHolonomicCells = 4.0e5;
+    }  // namespace
 
     const HolonomicHeuristic *PlanningContext::holonomic(int robot)
     {
@@ -211,11 +270,21 @@ namespace ompl_pushr::detail
             return nullptr;
         if (!holonomic_[robot])
         {
-            const WorkspaceBounds &bounds = problem_.environment.bounds;
-            const double resolution =
-                std::max(settings_.xyResolution, std::sqrt(bounds.width() * bounds.height() / 1.0e6));
-            holonomic_[robot] = std::make_unique<HolonomicHeuristic>(problem_.environment, robots_[robot].innerRadius,
-                                                                     problem_.goals[robot], resolution);
+            // A cell is blocked only when one obstacle, grown by the inner radius, covers all of it, so
+            // cells must be a fraction of the smallest grown obstacle: walls made of rows of small discs
+            // (CSDO's rooms) then block a continuous band, where cells of a step length block nothing.
+            const Environment &environment = problem_.environment;
+            const double inner = robots_[robot].innerRadius;
+            double smallest = INFINITY;
+            for (const Circle &disc : environment.circleObstacles)
+                smallest = std::min(smallest, disc.radius + inner);
+            for (const OrientedBox &box : environment.boxObstacles)
+                smallest = std::min(smallest, std::min(box.halfLength, box.halfWidth) + inner);
+            const WorkspaceBounds &bounds = environment.bounds;
+            const double finest = std::sqrt(bounds.width() * bounds.height() / kMaxHolonomicCells);
+            const double resolution = std::max(finest, std::min(settings_.xyResolution, smallest / 3.0));
+            holonomic_[robot] = std::make_unique<HolonomicHeuristic>(environment, inner, problem_.goals[robot],
+                                                                     resolution, 5.0 * settings_.xyResolution);
         }
         return holonomic_[robot]->informative() ? holonomic_[robot].get() : nullptr;
     }
@@ -227,19 +296,30 @@ namespace ompl_pushr::detail
         for (int i = 0; i < n; ++i)
         {
             const Footprint &footprint = problem_.robots[i].footprint;
-            if (footprintCollides(footprint, problem_.starts[i], environment))
+            for (const bool start : {true, false})
             {
-                reason = InfeasibilityReason::InvalidStart;
-                message = "robot " + std::to_string(i) + ": start " + describe(problem_.starts[i]) +
-                          " collides with an obstacle or leaves the workspace";
-                return false;
-            }
-            if (footprintCollides(footprint, problem_.goals[i], environment))
-            {
-                reason = InfeasibilityReason::InvalidGoal;
-                message = "robot " + std::to_string(i) + ": goal " + describe(problem_.goals[i]) +
-                          " collides with an obstacle or leaves the workspace";
-                return false;
+                const Pose2 &pose = start ? problem_.starts[i] : problem_.goals[i];
+                const std::string which =
+                    "robot " + std::to_string(i) + ": " + (start ? "start " : "goal ") + describe(pose) + " ";
+                const CollisionResult contact = collide(footprint, pose, environment);
+                if (contact.collision)
+                {
+                    reason = start ? InfeasibilityReason::InvalidStart : InfeasibilityReason::InvalidGoal;
+                    message = which + describeContact(contact, environment);
+                    return false;
+                }
+                // Clear, but closer than the search keeps to obstacles: not infeasible, not plannable
+                // here either (reason None: the caller reports it as giving up).
+                const CollisionResult near = collide(footprint, pose, grownByClearance(environment));
+                if (near.contact == CollisionResult::Contact::CircleObstacle ||
+                    near.contact == CollisionResult::Contact::BoxObstacle)
+                {
+                    reason = InfeasibilityReason::None;
+                    message = which + "comes within 0.2 mm of an obstacle, closer than the search keeps (" +
+                              describeContact(near, environment).substr(std::string("overlaps ").size()) +
+                              "); not planned";
+                    return false;
+                }
             }
         }
         const double inflation = settings_.parameters.footprintInflation;
@@ -367,10 +447,10 @@ namespace ompl_pushr::detail
     std::unique_ptr<StaticObstacleIndex> PlanningContext::obstaclesWithStarts(
         const std::vector<int> &parkedAtStart) const
     {
-        Environment environment = problem_.environment;
+        Environment environment = grownByClearance(problem_.environment);
         // Both footprints are inflated in robot-robot checks; the searching robot's obstacle check
         // uses its plain footprint, so the parked one carries both margins.
-        const double inflation = 2.0 * settings_.parameters.footprintInflation;
+        const double inflation = 2.0 * settings_.parameters.footprintInflation + kRobotClearance;
         for (const int agent : parkedAtStart)
             environment.boxObstacles.push_back(
                 problem_.robots[agent].footprint.inflated(inflation).at(problem_.starts[agent]));
