@@ -151,7 +151,9 @@ int main(int argc, char **argv)
     for (long k = 0;; ++k)
     {
         const ros::WallTime due = begin + ros::WallDuration(static_cast<double>(k) / mocapRate);
-        (due - ros::WallTime::now()).sleep();
+        // Only forward: a late tick's negative WallDuration::sleep() sleeps for an unsigned-wrapped eternity.
+        if (const ros::WallDuration ahead = due - ros::WallTime::now(); ahead > ros::WallDuration(0.0))
+            ahead.sleep();
         const double elapsed = (due - begin).toSec();
         if (elapsed > seconds + 1.0)
             break;
