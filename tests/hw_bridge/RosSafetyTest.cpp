@@ -64,6 +64,19 @@ namespace ompl_pushr
                     },
                     20.0));
                 ASSERT_TRUE(bridge_->running()) << bridge_->log();
+                // The bridge's timer starts with the first /clock it receives, which under load can be a period
+                // or two after ours: tick until its first status comes, so that every test counts the periods of
+                // a bridge that is already ticking.
+                bool ticking = false;
+                for (int k = 0; k < 50 && !ticking; ++k)
+                {
+                    now_ += kPeriod;
+                    rosgraph_msgs::Clock clock;
+                    clock.clock = now_;
+                    clock_.publish(clock);
+                    ticking = status_->waitFor(now_, 0.5).has_value();
+                }
+                ASSERT_TRUE(ticking) << "the bridge never reported a period\n" << bridge_->log();
             }
 
             void TearDown() override
