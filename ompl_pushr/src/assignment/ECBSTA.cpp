@@ -342,9 +342,29 @@ namespace ompl_pushr
             switch (conflict.kind)
             {
                 case Conflict::Kind::Vertex:
+                {
+                    // Target conflict: one robot already rests in the cell for good. Either it comes
+                    // to rest there only after this time, or the other keeps out of the cell from now
+                    // on (target reasoning, Li et al. 2020); every solution satisfies one of the two.
+                    const auto rests = [&](int robot)
+                    {
+                        const AgentPlan &agentPlan = *parent.plans[static_cast<std::size_t>(robot)];
+                        return agentPlan.restTime() <= conflict.time && agentPlan.cells.back() == conflict.cellA;
+                    };
+                    const bool targetA = owner_.targetReasoning_ && rests(conflict.agentA);
+                    const bool targetB = owner_.targetReasoning_ && !targetA && rests(conflict.agentB);
+                    if (targetA || targetB)
+                    {
+                        Child &resting = targetA ? first : second;
+                        Child &passing = targetA ? second : first;
+                        resting.added.restsAfter.emplace_back(conflict.time, conflict.cellA);
+                        passing.added.cellsFrom.emplace_back(conflict.time, conflict.cellA);
+                        break;
+                    }
                     first.added.vertices.emplace_back(conflict.time, conflict.cellA);
                     second.added.vertices.emplace_back(conflict.time, conflict.cellA);
                     break;
+                }
                 case Conflict::Kind::Edge:
                     first.added.edges.push_back({conflict.time, conflict.cellA, conflict.cellB});
                     second.added.edges.push_back({conflict.time, conflict.cellB, conflict.cellA});
@@ -366,6 +386,10 @@ namespace ompl_pushr
                                              child.added.vertices.end());
                 constraints->edges.insert(constraints->edges.end(), child.added.edges.begin(), child.added.edges.end());
                 constraints->pickupDeadline = std::min(constraints->pickupDeadline, child.added.pickupDeadline);
+                constraints->restsAfter.insert(constraints->restsAfter.end(), child.added.restsAfter.begin(),
+                                               child.added.restsAfter.end());
+                constraints->cellsFrom.insert(constraints->cellsFrom.end(), child.added.cellsFrom.begin(),
+                                              child.added.cellsFrom.end());
 
                 auto node = std::make_unique<HighLevelNode>();
                 node->taskOfRobot = parent.taskOfRobot;
@@ -490,6 +514,8 @@ namespace ompl_pushr
         params_.declareParam<unsigned int>(
             "max_assignments", [this](unsigned int n) { setMaxAssignments(n); },
             [this] { return getMaxAssignments(); });
+        params_.declareParam<bool>(
+            "target_reasoning", [this](bool on) { setTargetReasoning(on); }, [this] { return getTargetReasoning(); });
     }
 
     ECBSTA::~ECBSTA() = default;

@@ -149,6 +149,29 @@ namespace ompl_pushr::ecbsta
             auto &last = lastConstraintAt.try_emplace(cell, -1).first->second;
             last = std::max(last, time);
         }
+        // Resting needs a time after every rest constraint in the cell, as after every vertex one.
+        std::unordered_map<int, int> restAfter;  // per cell: latest rest constraint
+        for (const auto &[time, cell] : constraints.restsAfter)
+        {
+            for (auto *table : {&lastConstraintAt, &restAfter})
+            {
+                auto &last = table->try_emplace(cell, -1).first->second;
+                last = std::max(last, time);
+            }
+        }
+        std::unordered_map<int, int> closedFrom;  // per cell: earliest time from which it is forbidden
+        for (const auto &[time, cell] : constraints.cellsFrom)
+        {
+            auto &from = closedFrom.try_emplace(cell, INT_MAX).first->second;
+            from = std::min(from, time);
+        }
+        const auto isClosed = [&](int cell, int time)
+        {
+            if (closedFrom.empty())
+                return false;
+            const auto found = closedFrom.find(cell);
+            return found != closedFrom.end() && time >= found->second;
+        };
         std::unordered_set<std::uint64_t> edgeConstraints;
         for (const auto &edge : constraints.edges)
             edgeConstraints.insert(moveKey(edge[0], edge[1], edge[2]));
@@ -203,11 +226,19 @@ namespace ompl_pushr::ecbsta
         // A state where the robot may come to rest for good. Resting there is a separate "terminal"
         // node whose conflicts include those with robots passing the cell later, so the focal search
         // prefers to stop where (and when) nobody else needs the cell.
-        const auto mayRest = [&](int cell, int waypoint, int time)
-        { return waypoint == waypointCount && (!task || cell == task->finalCell()) && time > lastConstraint(cell); };
+        // Under a rest constraint the robot must also have entered the cell after its time: waiting
+        // there since before would mean resting there already (free waits would hide that).
+        const auto mayRest = [&](int cell, int waypoint, int time, bool entered)
+        {
+            if (waypoint != waypointCount || (task && cell != task->finalCell()) || time <= lastConstraint(cell) ||
+                (!closedFrom.empty() && closedFrom.count(cell)))
+                return false;
+            return entered || restAfter.empty() || !restAfter.count(cell);
+        };
 
         const int startWaypoint = advance(0, request.start);
-        if (vertexConstraints.count(cellTimeKey(0, request.start)) || missesDeadline(request.start, startWaypoint, 0))
+        if (vertexConstraints.count(cellTimeKey(0, request.start)) || isClosed(request.start, 0) ||
+            missesDeadline(request.start, startWaypoint, 0))
             return result;
         const int startH = heuristic(request.start, startWaypoint, 0);
         if (startH == GridDistanceCache::kUnreachable)
@@ -267,14 +298,15 @@ namespace ompl_pushr::ecbsta
             if (existing.f <= bound)
                 focal.insert(focalKey(id));
         };
-        const auto addState = [&](int cell, int time, int waypoint, int g, int h, int conflicts, int parent)
+        const auto addState =
+            [&](int cell, int time, int waypoint, int g, int h, int conflicts, int parent, bool entered)
         {
             addNode(cell, time, waypoint, g, h, conflicts, parent, false);
-            if (mayRest(cell, waypoint, time))
+            if (mayRest(cell, waypoint, time, entered))
                 addNode(cell, time, waypoint, g, h, conflicts + others.conflictsAfter(time, cell), parent, true);
         };
 
-        addState(request.start, 0, startWaypoint, 0, startH, 0, -1);
+        addState(request.start, 0, startWaypoint, 0, startH, 0, -1, false);
 
         std::array<int, 4> neighbours{};
         while (!open.empty())
@@ -326,7 +358,7 @@ namespace ompl_pushr::ecbsta
             {
                 const int next = option < 0 ? current.cell : neighbours[static_cast<std::size_t>(option)];
                 const bool moves = next != current.cell;
-                if (vertexConstraints.count(cellTimeKey(nextTime, next)))
+                if (vertexConstraints.count(cellTimeKey(nextTime, next)) || isClosed(next, nextTime))
                     continue;
                 if (moves && !edgeConstraints.empty() &&
                     edgeConstraints.count(moveKey(current.time, current.cell, next)))
@@ -343,7 +375,7 @@ namespace ompl_pushr::ecbsta
                     conflicts += others.swaps(current.time, current.cell, next);
                 if (holdsBlock && waypoint == 0)
                     conflicts += others.occupancy(nextTime, task->pickupCell());
-                addState(next, nextTime, waypoint, current.g + (moves || !waitIsFree ? 1 : 0), h, conflicts, id);
+                addState(next, nextTime, waypoint, current.g + (moves || !waitIsFree ? 1 : 0), h, conflicts, id, moves);
             }
         }
         return result;

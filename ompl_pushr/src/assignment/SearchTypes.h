@@ -40,6 +40,12 @@ namespace ompl_pushr::ecbsta
         std::vector<std::array<int, 3>> edges;      ///< (time, from, to): no move from -> to at time -> time + 1
         /** Latest time by which the block must be collected (PuSHR's slider conflict, owner side). */
         int pickupDeadline{INT_MAX};
+        /** (time, cell): the robot may come to rest for good in the cell only after that time (the
+            resting robot's side of a target conflict). */
+        std::vector<std::pair<int, int>> restsAfter;
+        /** (time, cell): not in the cell at that time or any later one (the other robot's side of a
+            target conflict: the resting robot holds the cell from then on). */
+        std::vector<std::pair<int, int>> cellsFrom;
 
         /** Latest time any constraint refers to (-1 if none). */
         int latestTime() const
@@ -49,6 +55,10 @@ namespace ompl_pushr::ecbsta
                 latest = std::max(latest, vertex.first);
             for (const auto &edge : edges)
                 latest = std::max(latest, edge[0] + 1);
+            for (const auto &rest : restsAfter)
+                latest = std::max(latest, rest.first);
+            for (const auto &from : cellsFrom)
+                latest = std::max(latest, from.first);
             return latest;
         }
     };

@@ -36,10 +36,10 @@ namespace ompl_pushr
        A block conflict at time t is resolved either by keeping the intruder out of the cell at t, or
        by making the owner collect the block before t.
 
-       Two refinements keep the search small: a child whose replanned path has fewer conflicts and a
+       Three refinements keep the search small: a child whose replanned path has fewer conflicts and a
        cost within the bound is taken over by its parent instead of splitting (bypass, Boyarski et al.
-       2015), and the low level counts, for coming to rest in a cell, the conflicts with robots that
-       pass that cell later.
+       2015), target reasoning (Li et al. 2020, see setTargetReasoning), and the low level counts, for
+       coming to rest in a cell, the conflicts with robots that pass that cell later.
 
        Determinism and ties: assignments of equal cost come in AssignmentEnumerator's order (nearest
        the identity robot k -> task k first); the first conflict is the earliest, vertex before block
@@ -78,7 +78,14 @@ namespace ompl_pushr
         void setMaxAssignments(unsigned int maxAssignments) { maxAssignments_ = maxAssignments; }
         unsigned int getMaxAssignments() const { return maxAssignments_; }
 
-        /** \brief The tunable parameters by name ("suboptimality", "max_assignments"), for OMPL-style
+        /** \brief Target reasoning (default on): a vertex conflict with a robot that already rests in
+            the cell for good splits into "it comes to rest there only later" and "the other robot
+            keeps out of the cell from then on", instead of one time step at a time. */
+        void setTargetReasoning(bool on) { targetReasoning_ = on; }
+        bool getTargetReasoning() const { return targetReasoning_; }
+
+        /** \brief The tunable parameters by name ("suboptimality", "max_assignments",
+            "target_reasoning"), for OMPL-style
             configuration and benchmark logs. */
         ompl::base::ParamSet &params() { return params_; }
         const ompl::base::ParamSet &params() const { return params_; }
@@ -97,6 +104,7 @@ namespace ompl_pushr
         TaskAssignmentProblem problem_;
         double suboptimality_{1.3};
         unsigned int maxAssignments_{0};
+        bool targetReasoning_{true};
         ompl::base::ParamSet params_;
     };
 }  // namespace ompl_pushr
