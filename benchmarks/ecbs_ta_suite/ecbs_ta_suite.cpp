@@ -63,7 +63,7 @@ namespace
         return std::regex_replace(stem, trailingExample, "");
     }
 
-    Run runInstance(const fs::path &file, double w, double timeLimit, bool goalWaitsFree)
+    Run runInstance(const fs::path &file, double w, double timeLimit, bool goalWaitsFree, bool targetReasoning)
     {
         Run run;
         run.instance = file.stem().string();
@@ -75,6 +75,7 @@ namespace
             run.goals = instance.goals().size();
             ompl_pushr::ECBSTA solver(instance.toProblem(goalWaitsFree));
             solver.setSuboptimality(w);
+            solver.setTargetReasoning(targetReasoning);
             const auto solution = solver.solve(ompl_pushr::timeLimitCondition(timeLimit));
             run.status = ompl_pushr::toString(solution.status);
             run.message = solution.message;
@@ -171,6 +172,7 @@ int main(int argc, char **argv)
     std::string filter;
     std::string csvPath;
     bool goalWaitsFree = false;
+    bool targetReasoning = false;
     po::options_description options("ecbs_ta_suite [FOLDER] [options]");
     options.add_options()("help,h", "this help")(
         "folder", po::value(&folder)->default_value(OMPL_PUSHR_SOURCE_DIR "/benchmarks/data/ecbs_ta"),
@@ -185,7 +187,8 @@ int main(int argc, char **argv)
         "instances solved in parallel")("filter", po::value(&filter), "only instances whose name contains this text")(
         "csv", po::value(&csvPath), "write one row per instance to this CSV file")(
         "goal-waits-free", po::bool_switch(&goalWaitsFree),
-        "the original library's objective: waiting at the goal costs nothing");
+        "the original library's objective: waiting at the goal costs nothing")(
+        "target-reasoning", po::bool_switch(&targetReasoning), "ECBS-TA's target reasoning (off by default)");
     po::positional_options_description positional;
     positional.add("folder", 1);
     po::variables_map values;
@@ -227,7 +230,7 @@ int main(int argc, char **argv)
     {
         for (std::size_t k = nextFile++; k < files.size(); k = nextFile++)
         {
-            runs[k] = runInstance(files[k], w, timeLimit, goalWaitsFree);
+            runs[k] = runInstance(files[k], w, timeLimit, goalWaitsFree, targetReasoning);
             const std::lock_guard<std::mutex> lock(progress);
             const Run &run = runs[k];
             std::cerr << "[" << std::setw(3) << ++finished << "/" << files.size() << "] " << run.instance << ": "

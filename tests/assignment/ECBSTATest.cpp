@@ -299,4 +299,74 @@ TEST_F(ECBSTATest, DeclaresItsParameters)
     EXPECT_TRUE(solver.params().setParam("max_assignments", "3"));
     EXPECT_EQ(solver.getMaxAssignments(), 3u);
     EXPECT_THROW(solver.setSuboptimality(0.9), ompl::Exception);
+    EXPECT_FALSE(solver.getTargetReasoning());
+    EXPECT_TRUE(solver.params().setParam("target_reasoning", "1"));
+    EXPECT_TRUE(solver.getTargetReasoning());
+}
+
+TEST_F(ECBSTATest, TargetReasoningKeepsTheOptimum)
+{
+    // Random tiny instances (both objectives) against the joint Dijkstra, with target reasoning on.
+    std::mt19937 rng(777);
+    int interacting = 0;
+    for (int trial = 0; trial < 60; ++trial)
+    {
+        const bool three = trial % 4 == 3;
+        const int width = 3 + static_cast<int>(rng() % 2);
+        const int height = three ? 3 : 2 + static_cast<int>(rng() % 2);
+        TaskAssignmentProblem problem =
+            randomProblem(rng, width, height, three ? 3 : 2, three ? 2 + rng() % 2 : 1 + rng() % 3,
+                          static_cast<int>(rng() % 2), three ? 1 + static_cast<int>(rng() % 2) : 2);
+        problem.goalWaitsFree = trial % 2 == 1;
+        const long optimum = bruteForceOptimum(problem);
+        if (optimum == kInfeasible)
+            continue;
+        if (optimum > cheapestAssignment(problem))
+            ++interacting;
+        ECBSTA solver(problem);
+        solver.setSuboptimality(1.0);
+        solver.setTargetReasoning(true);
+        const TaskAssignmentSolution solution = solver.solve(ompl::base::timedPlannerTerminationCondition(2.0));
+        SCOPED_TRACE("trial " + std::to_string(trial));
+        ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
+        EXPECT_EQ(solution.cost, optimum);
+        EXPECT_TRUE(checkSolution(problem, solution).empty()) << describe(checkSolution(problem, solution));
+    }
+    EXPECT_GT(interacting, 5);
+
+    // A corridor (row 0) with one niche at (6, 1). Robot 0's goal (3, 0) is on robot 1's way from
+    // (0, 0) to (9, 0), and robot 0 gets there first: it must make way and come back.
+    auto grid = std::make_shared<GridMap>(10, 2);
+    for (int x = 0; x < 10; ++x)
+        if (x != 6)
+            grid->setBlocked({x, 1});
+    TaskAssignmentProblem problem;
+    problem.grid = grid;
+    problem.starts = {{4, 0}, {0, 0}};
+    problem.tasks = {{{3, 0}}, {{9, 0}}};
+    problem.eligible = {{true, false}, {false, true}};
+    for (bool goalWaitsFree : {false, true})
+    {
+        problem.goalWaitsFree = goalWaitsFree;
+        const long optimum = bruteForceOptimum(problem);
+        SCOPED_TRACE(goalWaitsFree ? "goal waits free" : "rest time");
+        ASSERT_NE(optimum, kInfeasible);
+        std::size_t expansions[2] = {0, 0};
+        for (bool target : {false, true})
+        {
+            ECBSTA solver(problem);
+            solver.setSuboptimality(1.0);
+            solver.setTargetReasoning(target);
+            const TaskAssignmentSolution solution = solver.solve(ompl::base::timedPlannerTerminationCondition(10.0));
+            ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
+            EXPECT_EQ(solution.cost, optimum);
+            EXPECT_TRUE(checkSolution(problem, solution).empty()) << describe(checkSolution(problem, solution));
+            expansions[target ? 1 : 0] = solution.highLevelExpansions;
+        }
+        std::cout << "high-level expansions without / with target reasoning: " << expansions[0] << " / "
+                  << expansions[1] << "\n";
+        // Both searches split on the target conflict; neither may lose the optimum.
+        EXPECT_GT(expansions[0], 1u);
+        EXPECT_GT(expansions[1], 1u);
+    }
 }

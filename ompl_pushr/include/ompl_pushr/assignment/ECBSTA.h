@@ -36,10 +36,11 @@ namespace ompl_pushr
        A block conflict at time t is resolved either by keeping the intruder out of the cell at t, or
        by making the owner collect the block before t.
 
-       Three refinements keep the search small: a child whose replanned path has fewer conflicts and a
+       Two refinements keep the search small: a child whose replanned path has fewer conflicts and a
        cost within the bound is taken over by its parent instead of splitting (bypass, Boyarski et al.
-       2015), target reasoning (Li et al. 2020, see setTargetReasoning), and the low level counts, for
-       coming to rest in a cell, the conflicts with robots that pass that cell later.
+       2015), and the low level counts, for coming to rest in a cell, the conflicts with robots that
+       pass that cell later. Target reasoning (Li et al. 2020) is available, off by default
+       (setTargetReasoning).
 
        Determinism and ties: assignments of equal cost come in AssignmentEnumerator's order (nearest
        the identity robot k -> task k first); the first conflict is the earliest, vertex before block
@@ -78,9 +79,11 @@ namespace ompl_pushr
         void setMaxAssignments(unsigned int maxAssignments) { maxAssignments_ = maxAssignments; }
         unsigned int getMaxAssignments() const { return maxAssignments_; }
 
-        /** \brief Target reasoning (default on): a vertex conflict with a robot that already rests in
-            the cell for good splits into "it comes to rest there only later" and "the other robot
-            keeps out of the cell from then on", instead of one time step at a time. */
+        /** \brief Target reasoning (default off): a vertex conflict with a robot that already rests in
+            the cell for good splits into "it comes to rest there only after that time" and "the other
+            robot keeps out of the cell from then on", instead of one time step at a time. Sound (the
+            optimum at w = 1 is kept), but measured on the original's instances it is slower (worst
+            case 0.03 s -> 1 s at w = 1.3) and solves no more at w = 1.1, so it is off by default. */
         void setTargetReasoning(bool on) { targetReasoning_ = on; }
         bool getTargetReasoning() const { return targetReasoning_; }
 
@@ -104,7 +107,7 @@ namespace ompl_pushr
         TaskAssignmentProblem problem_;
         double suboptimality_{1.3};
         unsigned int maxAssignments_{0};
-        bool targetReasoning_{true};
+        bool targetReasoning_{false};
         ompl::base::ParamSet params_;
     };
 }  // namespace ompl_pushr
