@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 #include <ompl/util/Console.h>
@@ -211,7 +212,7 @@ namespace ompl_pushr
         PlanAssembly assembly(scenario, plan);
         const RoundPlanner rounds(scenario, parameters_, name_, plan.pushSteering);
         std::vector<bool> delivered(scenario.blockCount(), false);
-        for (unsigned r = 0; r < plan.rounds.size(); ++r)
+        for (unsigned r = 0; r < plan.rounds.size();)
         {
             PlanningStatus status = PlanningStatus::Infeasible;
             std::string message;
@@ -219,21 +220,23 @@ namespace ompl_pushr
             const ob::PlannerTerminationCondition attempt =
                 splittable ? ob::plannerOrTerminationCondition(total, timeLimitCondition(parameters_.roundAttemptLimit))
                            : total;
-            PlanAssembly::Checkpoint checkpoint = assembly.checkpoint();
+            std::optional<PlanAssembly::Checkpoint> checkpoint;
+            if (splittable)
+                checkpoint = assembly.checkpoint();
             if (!rounds.plan(r, plan.blocksOfRobot, plan.rounds[r], delivered, assembly, attempt, status, message))
             {
                 if (!splittable || total.eval())
                     return finish(status, message);
                 OMPL_INFORM("%s: %s: round %u: %s; splitting the round", name_.c_str(), scenario.name.c_str(), r + 1,
                             message.c_str());
-                assembly.restore(std::move(checkpoint));
+                assembly.restore(std::move(*checkpoint));
                 splitRound(plan.rounds, r);
-                --r;
-                continue;
+                continue;  // round r again, with half its pushes
             }
             for (int block : plan.rounds[r])
                 if (block >= 0)
                     delivered[block] = true;
+            ++r;
         }
         assembly.finish();
         return finish(PlanningStatus::Solved, checkedSummary(scenario, plan));

@@ -61,8 +61,6 @@ namespace ompl_pushr
         const ob::PlannerTerminationCondition &ptc;
         PlanningStatus &status;
         std::string &message;
-        /** The straight final stretch of each robot in the current approach or push. */
-        mutable std::vector<double> straights;
 
         std::vector<bool> idle() const
         {
@@ -99,7 +97,7 @@ namespace ompl_pushr
                             const ob::PlannerTerminationCondition &ptc, PlanningStatus &status,
                             std::string &message) const
     {
-        const Context context{round, blocksOfRobot, taskOf, delivered, assembly, ptc, status, message, {}};
+        const Context context{round, blocksOfRobot, taskOf, delivered, assembly, ptc, status, message};
         if (!approach(context) || !push(context))
             return false;
         for (std::size_t i = 0; i < taskOf.size(); ++i)
@@ -261,16 +259,7 @@ namespace ompl_pushr
         }
         if (context.round > 0 && parameters_.backOffReverse)
             approach.search = parameters_.clcbsBackOff;
-        context.straights = selectPreGoals(approach, contacts, parameters_, context.ptc);
-        parking_.assign(approach, context.idle(), reservedPlaces(context));
-        if (!run(context, std::move(approach), false))
-            return false;
-
-        SegmentRequest finalApproach = request(context, SegmentKind::FinalApproach, Phase::Approach, false);
-        for (std::size_t i = 0; i < n; ++i)
-            if (context.straights[i] > 0.0)
-                finalApproach.setGoal(i, offsetAlongHeading(context.assembly.robotPoses()[i], context.straights[i]));
-        return run(context, std::move(finalApproach), true);
+        return runWithFinalStraights(context, std::move(approach), contacts, SegmentKind::FinalApproach, false);
     }
 
     bool RoundPlanner::push(const Context &context) const
@@ -284,16 +273,23 @@ namespace ompl_pushr
                 const Block &block = scenario_.blocks[context.taskOf[i]];
                 contacts[i] = scenario_.physics.car.contactPose(block.goal, block.size);
             }
-        context.straights = selectPreGoals(push, contacts, parameters_, context.ptc);
-        parking_.assign(push, context.idle(), reservedPlaces(context));
-        if (!run(context, std::move(push), false))
-            return false;
+        return runWithFinalStraights(context, std::move(push), contacts, SegmentKind::FinalPush, true);
+    }
 
-        SegmentRequest finalPush = request(context, SegmentKind::FinalPush, Phase::Push, true);
-        for (std::size_t i = 0; i < n; ++i)
-            if (context.straights[i] > 0.0)
-                finalPush.setGoal(i, offsetAlongHeading(context.assembly.robotPoses()[i], context.straights[i]));
-        return run(context, std::move(finalPush), true);
+    bool RoundPlanner::runWithFinalStraights(const Context &context, SegmentRequest segment,
+                                             const std::vector<std::optional<Pose2>> &contacts, SegmentKind finalKind,
+                                             bool carrying) const
+    {
+        const std::vector<double> straights = selectPreGoals(segment, contacts, parameters_, context.ptc);
+        parking_.assign(segment, context.idle(), reservedPlaces(context));
+        const Phase phase = segment.phase;
+        if (!run(context, std::move(segment), false))
+            return false;
+        SegmentRequest final = request(context, finalKind, phase, carrying);
+        for (std::size_t i = 0; i < straights.size(); ++i)
+            if (straights[i] > 0.0)
+                final.setGoal(i, offsetAlongHeading(context.assembly.robotPoses()[i], straights[i]));
+        return run(context, std::move(final), true);
     }
 
     void RoundPlanner::release(const Context &context) const

@@ -1,6 +1,7 @@
 #ifndef OMPL_PUSHR_PIPELINE_ROUND_PLANNER_H
 #define OMPL_PUSHR_PIPELINE_ROUND_PLANNER_H
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,11 @@ namespace ompl_pushr
         /** CL-CBS for a while, prioritized planning in a few orders, then CL-CBS for the rest of \e ptc. */
         SegmentResult search(const SegmentRequest &request, const ompl::base::PlannerTerminationCondition &ptc) const;
         bool approach(const Context &context) const;
+        /** Picks the pre-goals \e contacts less their final straights (selectPreGoals()), parks the idle robots,
+            runs \e segment to the pre-goals and then the straights (a segment of \e finalKind) to the contacts. */
+        bool runWithFinalStraights(const Context &context, SegmentRequest segment,
+                                   const std::vector<std::optional<Pose2>> &contacts, SegmentKind finalKind,
+                                   bool carrying) const;
         bool push(const Context &context) const;
         void release(const Context &context) const;
         /** For each robot, the places the other robots' pending pushes still need (the straight stretches
