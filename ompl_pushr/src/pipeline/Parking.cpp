@@ -8,14 +8,6 @@ namespace ompl_pushr
     {
         // Straight distances tried back along the heading, then ahead, metres.
         constexpr double kParkingDistances[] = {0.3, 0.6, 0.9, 1.2, 1.6};
-
-        bool overlapsAny(const OrientedBox &box, const std::vector<OrientedBox> &places)
-        {
-            for (const OrientedBox &place : places)
-                if (overlaps(box, place))
-                    return true;
-            return false;
-        }
     }  // namespace
 
     bool Parking::inTheWay(const SegmentRequest &request, std::size_t k, const std::vector<OrientedBox> &reserved) const

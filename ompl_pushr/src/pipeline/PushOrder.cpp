@@ -36,12 +36,6 @@ namespace ompl_pushr
                     corridor(Footprint::carrying(block.size, car), contact, straightLength)};
         }
 
-        bool overlapsAny(const OrientedBox &box, const std::vector<OrientedBox> &boxes)
-        {
-            return std::any_of(boxes.begin(), boxes.end(),
-                               [&](const OrientedBox &other) { return overlaps(box, other); });
-        }
-
         /** Why block j must be delivered before block i, or "". */
         std::string precedenceReason(const PushPlaces &j, const PushPlaces &i, const std::string &nameI,
                                      const std::string &nameJ)

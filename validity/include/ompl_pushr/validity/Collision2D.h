@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 #include "ompl_pushr/state_spaces/Pose2.h"
 #include "ompl_pushr/validity/Environment.h"
@@ -242,6 +243,13 @@ namespace ompl_pushr
     inline bool overlaps(const OrientedBox &a, const OrientedBox &b)
     {
         return overlaps(makeBoxFrame(a), makeBoxFrame(b));
+    }
+
+    /** \brief Whether \e box overlaps any of \e boxes (overlaps(); touching counts). */
+    inline bool overlapsAny(const OrientedBox &box, const std::vector<OrientedBox> &boxes)
+    {
+        return std::any_of(boxes.begin(), boxes.end(),
+                           [&box](const OrientedBox &other) { return overlaps(box, other); });
     }
 
     /** \brief Box-disc overlap; touching counts as overlap. */
