@@ -28,7 +28,10 @@ namespace ompl_pushr
         there), appended by PlanAssembly: a segment starts for every robot only when the previous one is over,
         so what is executed is exactly what was verified (the original let each robot start its next segment
         on its own, docs/original-pushr.md §7). Robots without a task that stand in the way leave it (Parking):
-        parking is a choice, never a reason for "infeasible". CL-CBS plans at
+        parking is a choice, never a reason for "infeasible". A segment whose joint search runs past
+        PushrPlannerParameters::firstJointSearchLimit falls back on prioritized planning in a few orders, and a
+        round of two or more pushes that fails within roundAttemptLimit is split in two and planned again from
+        its start (PlanAssembly checkpoints). CL-CBS plans at
         PushrPlannerParameters::planningStepDuration() (no finer than 0.5 s whatever the scale). The whole
         plan is checked by checkPlan() against the scenario (Plan::valid).
 
