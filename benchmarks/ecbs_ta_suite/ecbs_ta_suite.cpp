@@ -63,7 +63,39 @@ namespace
         return std::regex_replace(stem, trailingExample, "");
     }
 
-    Run runInstance(const fs::path &file, double w, double timeLimit, bool goalWaitsFree, bool targetReasoning)
+    /** ECBS-TA parameters given as NAME=VALUE (`--param`), applied to every solver. */
+    using ParamSettings = std::vector<std::pair<std::string, std::string>>;
+
+    /** Splits and checks `--param` values against a solver's parameter set; throws po::error. */
+    ParamSettings parseParams(const std::vector<std::string> &texts)
+    {
+        ParamSettings settings;
+        ompl_pushr::ECBSTA probe(
+            ompl_pushr::TaskAssignmentProblem{std::make_shared<ompl_pushr::GridMap>(1, 1), {}, {}});
+        for (const std::string &text : texts)
+        {
+            const auto equals = text.find('=');
+            if (equals == std::string::npos || equals == 0)
+                throw po::error("--param needs NAME=VALUE, got '" + text + "'");
+            settings.emplace_back(text.substr(0, equals), text.substr(equals + 1));
+            if (!probe.params().setParam(settings.back().first, settings.back().second))
+                throw po::error("--param " + text + ": unknown parameter or bad value (parameters: " +
+                                [&]
+                                {
+                                    std::vector<std::string> names;
+                                    probe.params().getParamNames(names);
+                                    std::string joined;
+                                    for (const auto &name : names)
+                                        joined += (joined.empty() ? "" : ", ") + name;
+                                    return joined;
+                                }() +
+                                ")");
+        }
+        return settings;
+    }
+
+    Run runInstance(const fs::path &file, double w, double timeLimit, bool goalWaitsFree, bool targetReasoning,
+                    const ParamSettings &params)
     {
         Run run;
         run.instance = file.stem().string();
@@ -76,6 +108,8 @@ namespace
             ompl_pushr::ECBSTA solver(instance.toProblem(goalWaitsFree));
             solver.setSuboptimality(w);
             solver.setTargetReasoning(targetReasoning);
+            for (const auto &[name, value] : params)
+                solver.params().setParam(name, value);
             const auto solution = solver.solve(ompl_pushr::timeLimitCondition(timeLimit));
             run.status = ompl_pushr::toString(solution.status);
             run.message = solution.message;
@@ -173,6 +207,9 @@ int main(int argc, char **argv)
     std::string csvPath;
     bool goalWaitsFree = false;
     bool targetReasoning = false;
+    bool verbose = false;
+    std::vector<std::string> paramTexts;
+    ParamSettings params;
     po::options_description options("ecbs_ta_suite [FOLDER] [options]");
     options.add_options()("help,h", "this help")(
         "folder", po::value(&folder)->default_value(OMPL_PUSHR_SOURCE_DIR "/benchmarks/data/ecbs_ta"),
@@ -188,7 +225,10 @@ int main(int argc, char **argv)
         "csv", po::value(&csvPath), "write one row per instance to this CSV file")(
         "goal-waits-free", po::bool_switch(&goalWaitsFree),
         "the original library's objective: waiting at the goal costs nothing")(
-        "target-reasoning", po::bool_switch(&targetReasoning), "ECBS-TA's target reasoning (off by default)");
+        "target-reasoning", po::bool_switch(&targetReasoning), "ECBS-TA's target reasoning (off by default)")(
+        "param", po::value(&paramTexts)->composing(),
+        "NAME=VALUE: set an ECBS-TA parameter (repeatable; e.g. repair_after=0, improvement_sweeps=0)")(
+        "verbose", po::bool_switch(&verbose), "the solver's log (OMPL_INFORM) on stderr");
     po::positional_options_description positional;
     positional.add("folder", 1);
     po::variables_map values;
@@ -202,13 +242,14 @@ int main(int argc, char **argv)
         }
         po::notify(values);
         jobs = ompl_pushr::cli::usableJobs(jobs, "ecbs_ta_suite");
+        params = parseParams(paramTexts);
     }
     catch (const po::error &e)
     {
         std::cerr << "ecbs_ta_suite: " << e.what() << "\n" << options << "\n";
         return 2;
     }
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_WARN);
 
     std::vector<fs::path> files;
     std::error_code error;
@@ -230,7 +271,7 @@ int main(int argc, char **argv)
     {
         for (std::size_t k = nextFile++; k < files.size(); k = nextFile++)
         {
-            runs[k] = runInstance(files[k], w, timeLimit, goalWaitsFree, targetReasoning);
+            runs[k] = runInstance(files[k], w, timeLimit, goalWaitsFree, targetReasoning, params);
             const std::lock_guard<std::mutex> lock(progress);
             const Run &run = runs[k];
             std::cerr << "[" << std::setw(3) << ++finished << "/" << files.size() << "] " << run.instance << ": "

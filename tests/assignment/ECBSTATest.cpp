@@ -10,6 +10,8 @@
 #include "AssignmentTestSupport.h"
 #include "ompl_pushr/assignment/ECBSTA.h"
 #include "ompl_pushr/assignment/GridDistanceCache.h"
+#include "ompl_pushr/io/EcbsTaFormat.h"
+#include "support/TestData.h"
 
 using namespace ompl_pushr;
 using ompl_pushr::test::bruteForceOptimum;
@@ -369,4 +371,128 @@ TEST_F(ECBSTATest, TargetReasoningKeepsTheOptimum)
         EXPECT_GT(expansions[0], 1u);
         EXPECT_GT(expansions[1], 1u);
     }
+}
+
+namespace
+{
+    /** Crowded instances where the focal search needs many expansions, so that repairs happen. */
+    std::vector<TaskAssignmentProblem> crowdedProblems(unsigned int seed, int count)
+    {
+        std::mt19937 rng(seed);
+        std::vector<TaskAssignmentProblem> problems;
+        for (int trial = 0; trial < count; ++trial)
+        {
+            const std::size_t robots = 5 + rng() % 4;
+            TaskAssignmentProblem problem = randomProblem(rng, 6, 5, robots, robots - rng() % 3, 4, 1 + rng() % 2);
+            problem.goalWaitsFree = trial % 2 == 0;
+            problems.push_back(std::move(problem));
+        }
+        return problems;
+    }
+}  // namespace
+
+TEST_F(ECBSTATest, RepairedSolutionsAreConflictFreeAndWithinTheBound)
+{
+    // Repair from the first expansion on: every solution it returns must pass the independent checker
+    // and keep cost <= w * lower bound, with blocks, idle robots and both objectives.
+    int repaired = 0;
+    int solved = 0;
+    for (const TaskAssignmentProblem &problem : crowdedProblems(41, 40))
+    {
+        ECBSTA solver(problem);
+        solver.setSuboptimality(1.1);
+        solver.setRepairAfter(1);
+        const TaskAssignmentSolution solution = solver.solve(ompl::base::timedPlannerTerminationCondition(3.0));
+        if (!solution.solved())
+            continue;
+        ++solved;
+        repaired += solution.repaired ? 1 : 0;
+        EXPECT_TRUE(checkSolution(problem, solution).empty()) << describe(checkSolution(problem, solution));
+        EXPECT_LE(static_cast<double>(solution.cost), 1.1 * static_cast<double>(solution.lowerBound) + 1e-9);
+    }
+    EXPECT_GT(solved, 30);
+    EXPECT_GT(repaired, 5) << "the sample must exercise the repair";
+    std::cout << solved << " solved, " << repaired << " repaired\n";
+}
+
+TEST_F(ECBSTATest, RepairKeepsTheBoundAgainstTheOptimum)
+{
+    // Tiny instances with a joint Dijkstra reference: a repaired solution is never dearer than w times
+    // the true optimum.
+    std::mt19937 rng(1234);
+    int repaired = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        TaskAssignmentProblem problem =
+            randomProblem(rng, 3 + static_cast<int>(rng() % 2), 3, 3, 2 + rng() % 2, static_cast<int>(rng() % 2), 1);
+        problem.goalWaitsFree = trial % 2 == 1;
+        const long optimum = bruteForceOptimum(problem);
+        if (optimum == kInfeasible)
+            continue;
+        ECBSTA solver(problem);
+        solver.setSuboptimality(1.2);
+        solver.setRepairAfter(1);
+        const TaskAssignmentSolution solution = solver.solve(ompl::base::timedPlannerTerminationCondition(5.0));
+        SCOPED_TRACE("trial " + std::to_string(trial));
+        ASSERT_TRUE(solution.solved()) << solution.message;
+        repaired += solution.repaired ? 1 : 0;
+        EXPECT_LE(static_cast<double>(solution.cost), 1.2 * static_cast<double>(optimum) + 1e-9);
+        EXPECT_LE(solution.lowerBound, optimum);
+        EXPECT_TRUE(checkSolution(problem, solution).empty()) << describe(checkSolution(problem, solution));
+    }
+    EXPECT_GT(repaired, 5);
+    std::cout << repaired << " repaired\n";
+}
+
+TEST_F(ECBSTATest, ImprovementOnlyLowersTheCost)
+{
+    // The same search with and without the improvement after it: same assignment, never dearer, valid,
+    // and cheaper somewhere in the sample.
+    int cheaper = 0;
+    for (const TaskAssignmentProblem &problem : crowdedProblems(7, 30))
+    {
+        ECBSTA plain(problem);
+        plain.setSuboptimality(1.3);
+        plain.setImprovementSweeps(0);
+        plain.setImprovementIterations(0);
+        ECBSTA improved(problem);
+        improved.setSuboptimality(1.3);
+        const TaskAssignmentSolution before = plain.solve(ompl::base::timedPlannerTerminationCondition(10.0));
+        const TaskAssignmentSolution after = improved.solve(ompl::base::timedPlannerTerminationCondition(10.0));
+        ASSERT_EQ(before.solved(), after.solved());
+        if (!before.solved())
+            continue;
+        EXPECT_EQ(before.improvementSaved, 0);
+        EXPECT_EQ(after.taskOfRobot, before.taskOfRobot);
+        EXPECT_EQ(after.cost, before.cost - after.improvementSaved);
+        EXPECT_LE(after.cost, before.cost);
+        EXPECT_GE(after.cost, after.assignmentCost);
+        EXPECT_TRUE(checkSolution(problem, after).empty()) << describe(checkSolution(problem, after));
+        cheaper += after.cost < before.cost ? 1 : 0;
+    }
+    EXPECT_GT(cheaper, 3);
+}
+
+TEST_F(ECBSTATest, RepairSolvesTheBundledInstanceWhereTheFocalSearchStalls)
+{
+    // libMultiRobotPlanning's g5_..._agents100_ex2 at w = 1.1 under its own objective: without the
+    // repair every node within the bound keeps conflicts (the search runs out of time); with it a
+    // conflict-free plan within w times the lower bound comes out after a few hundred expansions.
+    const EcbsTaInstance instance =
+        loadEcbsTaInstance(test::ecbsTaInstanceDir() + "g5_map_32by32_obst204_agents100_ex2.yaml");
+    const TaskAssignmentProblem problem = instance.toProblem(true);
+    ECBSTA solver(problem);
+    solver.setSuboptimality(1.1);
+    const TaskAssignmentSolution solution = solver.solve(ompl::base::timedPlannerTerminationCondition(120.0));
+    ASSERT_TRUE(solution.solved()) << solution.message;
+    EXPECT_TRUE(solution.repaired);
+    EXPECT_LE(static_cast<double>(solution.cost), 1.1 * static_cast<double>(solution.lowerBound) + 1e-9);
+    EXPECT_TRUE(checkSolution(problem, solution).empty()) << describe(checkSolution(problem, solution));
+
+    // The stall itself: without the repair the search does not finish (measured: not in 30 s).
+    ECBSTA unrepaired(problem);
+    unrepaired.setSuboptimality(1.1);
+    unrepaired.setRepairAfter(0);
+    const TaskAssignmentSolution stalled = unrepaired.solve(ompl::base::timedPlannerTerminationCondition(2.0));
+    EXPECT_FALSE(stalled.solved());
 }

@@ -7,6 +7,7 @@ ompl_pushr_add_library(assignment
         AssignmentEnumerator.cpp
         LowLevelSearch.cpp
         ConflictDetection.cpp
+        PriorityRepair.cpp
         ECBSTA.cpp
         ScenarioAssignment.cpp
         AssignmentRanking.cpp

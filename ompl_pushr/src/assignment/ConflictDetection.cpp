@@ -75,11 +75,19 @@ namespace ompl_pushr::ecbsta
         return std::nullopt;
     }
 
-    int ConflictScanner::countConflicts(const PlanSet &plans, const std::vector<TaskCells> &tasks)
+    int ConflictScanner::countConflicts(const PlanSet &plans, const std::vector<TaskCells> &tasks,
+                                        std::vector<bool> *involved)
     {
         const int robots = static_cast<int>(plans.size());
         const int horizon = latestRest(plans);
         int conflicts = 0;
+        if (involved)
+            involved->assign(plans.size(), false);
+        const auto involve = [involved](int a, int b)
+        {
+            if (involved)
+                (*involved)[static_cast<std::size_t>(a)] = (*involved)[static_cast<std::size_t>(b)] = true;
+        };
         for (int t = 0; t <= horizon; ++t)
         {
             const int stamp = beginStep();
@@ -92,6 +100,8 @@ namespace ompl_pushr::ecbsta
                     owner_[cell] = i;
                     count_[cell] = 0;
                 }
+                else
+                    involve(i, owner_[cell]);
                 conflicts += count_[cell]++;
             }
             for (int i = 0; i < robots; ++i)
@@ -99,7 +109,10 @@ namespace ompl_pushr::ecbsta
                 {
                     const int cell = tasks[static_cast<std::size_t>(plans[i]->task)].pickupCell();
                     if (stamp_[cell] == stamp)
+                    {
                         conflicts += count_[cell];
+                        involve(i, owner_[cell]);
+                    }
                 }
             if (t == horizon)
                 break;
@@ -111,7 +124,10 @@ namespace ompl_pushr::ecbsta
                     continue;
                 const int j = owner_[to];
                 if (j > i && plans[j]->cellAt(t + 1) == from)
+                {
                     ++conflicts;
+                    involve(i, j);
+                }
             }
         }
         return conflicts;

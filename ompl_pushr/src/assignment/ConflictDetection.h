@@ -21,8 +21,10 @@ namespace ompl_pushr::ecbsta
         std::optional<Conflict> firstConflict(const PlanSet &plans, const std::vector<TaskCells> &tasks);
 
         /** Number of conflicts of all three kinds (pairs per cell and time, intruders per block and
-            time, swaps per time): the high level's focal heuristic. */
-        int countConflicts(const PlanSet &plans, const std::vector<TaskCells> &tasks);
+            time, swaps per time): the high level's focal heuristic. With \e involved, also marks every
+            robot that has a conflict. */
+        int countConflicts(const PlanSet &plans, const std::vector<TaskCells> &tasks,
+                           std::vector<bool> *involved = nullptr);
 
     private:
         int beginStep();

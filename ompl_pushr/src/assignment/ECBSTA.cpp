@@ -5,6 +5,8 @@
 #include <climits>
 #include <cmath>
 #include <map>
+#include <numeric>
+#include <random>
 #include <set>
 #include <tuple>
 
@@ -13,6 +15,7 @@
 
 #include "ConflictDetection.h"
 #include "LowLevelSearch.h"
+#include "PriorityRepair.h"
 #include "ompl_pushr/assignment/AssignmentEnumerator.h"
 #include "ompl_pushr/assignment/GridDistanceCache.h"
 
@@ -55,7 +58,8 @@ namespace ompl_pushr
               w_(owner.suboptimality_),
               ptc_(ptc),
               distances_(problem_.grid),
-              scanner_(problem_.grid->cellCount())
+              scanner_(problem_.grid->cellCount()),
+              nextRepairAt_(owner.repairAfter_)
         {
         }
 
@@ -70,12 +74,14 @@ namespace ompl_pushr
             solution.highLevelExpansions = highLevelExpansions_;
             solution.lowLevelExpansions = lowLevelExpansions_;
             solution.assignmentsOpened = rootsOpened_;
+            solution.repaired = repairsSucceeded_ > 0;
+            solution.improvementSaved = costSaved_;
             if (solution.solved())
                 OMPL_INFORM(
-                    "%s: cost %ld (lower bound %ld) after %zu high-level expansions (%zu bypasses), %zu "
-                    "assignments, %.4f s",
+                    "%s: cost %ld (lower bound %ld) after %zu high-level expansions (%zu bypasses, %zu of %zu "
+                    "repairs), %zu assignments, %ld saved by improvement, %.4f s",
                     owner_.getName().c_str(), solution.cost, solution.lowerBound, highLevelExpansions_, bypasses_,
-                    rootsOpened_, solution.runtime);
+                    repairsSucceeded_, repairsTried_, rootsOpened_, costSaved_, solution.runtime);
             else
                 OMPL_INFORM("%s: %s: %s", owner_.getName().c_str(), toString(solution.status),
                             solution.message.c_str());
@@ -237,9 +243,9 @@ namespace ompl_pushr
                 ++highLevelExpansions_;
 
                 const std::optional<Conflict> conflict = scanner_.firstConflict(node->plans, tasks_);
-                if (!conflict)
+                if (!conflict || (nextRepairAt_ != 0 && highLevelExpansions_ >= nextRepairAt_ && repair(*node)))
                 {
-                    fillSolution(*node, solution);
+                    finish(*node, solution);
                     return;
                 }
                 branch(*node, *conflict);
@@ -445,6 +451,180 @@ namespace ompl_pushr
                 push(std::move(child.second));
         }
 
+        /** The priority repair, built on first use (it needs the start cells and the task table). */
+        PriorityRepair &priorityRepair()
+        {
+            if (!repair_)
+            {
+                std::vector<int> startCells;
+                for (const GridCell &start : problem_.starts)
+                    startCells.push_back(problem_.grid->indexOf(start));
+                repair_ = std::make_unique<PriorityRepair>(distances_, tasks_, std::move(startCells),
+                                                           problem_.goalWaitsFree, ptc_);
+            }
+            return *repair_;
+        }
+
+        /** When the conflicts of a node in focal outlast the expansions budget, tries to resolve them by
+            replanning the robots involved one at a time, each optimally against all the others (in a
+            few orders, then everyone). Any conflict-free result within the focal threshold keeps the
+            bound, since the threshold is at most w times the lower bound. True if \e node now holds
+            such plans. The budget doubles after each attempt, so repairs cost a bounded share. */
+        bool repair(HighLevelNode &node)
+        {
+            nextRepairAt_ *= 2;
+            ++repairsTried_;
+            std::vector<bool> involved;
+            scanner_.countConflicts(node.plans, tasks_, &involved);
+            std::mt19937 random(static_cast<std::mt19937::result_type>(repairsTried_));
+            PriorityRepair &repair = priorityRepair();
+            const std::vector<long> least = leastCost(node);
+            long cost = 0;
+            std::optional<PlanSet> plans = cheapestReplan(node, repairOrders(involved, random), least, cost);
+            if (plans && cost > threshold_ && !repair.aborted())
+            {
+                cost -= repair.improve(*plans, owner_.improvementSweeps_);
+                if (cost > threshold_ && !repair.aborted())
+                    cost -= repair.reduce(*plans, threshold_, owner_.repairIterations_, random, least);
+            }
+            lowLevelExpansions_ += repair.expansions() - countedRepairExpansions_;
+            countedRepairExpansions_ = repair.expansions();
+            if (repair.aborted())
+            {
+                aborted_ = true;
+                return false;
+            }
+            OMPL_DEBUG("%s: repair of %zu conflicting robots of a node at cost %ld: %s %ld (threshold %ld)",
+                       owner_.getName().c_str(),
+                       static_cast<std::size_t>(std::count(involved.begin(), involved.end(), true)), node.cost,
+                       plans ? "cost" : "no paths within", plans ? cost : threshold_, threshold_);
+            // The repair only ever adds paths that avoid the others, so the result is conflict-free.
+            if (!plans || cost > threshold_ || scanner_.firstConflict(*plans, tasks_))
+                return false;
+            node.plans = std::move(*plans);
+            node.cost = cost;
+            ++repairsSucceeded_;
+            return true;
+        }
+
+        /** The orders a repair tries: the conflicting robots by index, reversed and shuffled, then
+            everyone with the conflicting robots first (which drops the slack the focal searches spent). */
+        static std::vector<std::vector<std::size_t>> repairOrders(const std::vector<bool> &involved,
+                                                                  std::mt19937 &random)
+        {
+            constexpr int kShuffles = 6;
+            std::vector<std::size_t> conflicting;
+            for (std::size_t i = 0; i < involved.size(); ++i)
+                if (involved[i])
+                    conflicting.push_back(i);
+            std::vector<std::vector<std::size_t>> orders{conflicting, {conflicting.rbegin(), conflicting.rend()}};
+            for (int k = 0; k < kShuffles; ++k)
+            {
+                orders.push_back(conflicting);
+                std::shuffle(orders.back().begin(), orders.back().end(), random);
+            }
+            orders.push_back(conflicting);
+            for (std::size_t i = 0; i < involved.size(); ++i)
+                if (!involved[i])
+                    orders.back().push_back(i);
+            return orders;
+        }
+
+        /** Replans \e node's robots in each of \e orders (a robot that finds no path goes first in a
+            retry), within the threshold counting the robots left alone at their least cost (the sweeps
+            after may take back their slack). The cheapest result, or none; stops at one within the
+            threshold. */
+        std::optional<PlanSet> cheapestReplan(const HighLevelNode &node, std::vector<std::vector<std::size_t>> orders,
+                                              const std::vector<long> &least, long &bestCost)
+        {
+            constexpr int kRetries = 4;
+            PriorityRepair &repair = priorityRepair();
+            std::optional<PlanSet> best;
+            for (auto &order : orders)
+            {
+                std::vector<bool> replanned(node.plans.size(), false);
+                for (std::size_t robot : order)
+                    replanned[robot] = true;
+                long budget = threshold_;
+                for (std::size_t i = 0; i < replanned.size(); ++i)
+                    if (!replanned[i])
+                        budget -= least[i];
+                for (int attempt = 0; attempt <= kRetries; ++attempt)
+                {
+                    PlanSet plans = node.plans;
+                    std::size_t failed = 0;
+                    const bool found = repair.replanInOrder(plans, order, budget, least, &failed);
+                    if (repair.aborted())
+                        return std::nullopt;
+                    if (!found)
+                    {
+                        std::rotate(order.begin(), order.begin() + static_cast<long>(failed),
+                                    order.begin() + static_cast<long>(failed) + 1);
+                        continue;
+                    }
+                    const long cost = totalCost(plans);
+                    if (!best || cost < bestCost)
+                    {
+                        best = std::move(plans);
+                        bestCost = cost;
+                    }
+                    break;
+                }
+                if (best && bestCost <= threshold_)
+                    break;
+            }
+            return best;
+        }
+
+        /** Per robot, its unconstrained cost for its task in \e node's assignment. */
+        std::vector<long> leastCost(const HighLevelNode &node) const
+        {
+            std::vector<long> least(problem_.robotCount(), 0);
+            for (std::size_t i = 0; i < least.size(); ++i)
+            {
+                const int task = (*node.taskOfRobot)[i];
+                if (task >= 0)
+                    least[i] = static_cast<long>(costs_[i][static_cast<std::size_t>(task)]);
+            }
+            return least;
+        }
+
+        static long totalCost(const PlanSet &plans)
+        {
+            return std::accumulate(plans.begin(), plans.end(), 0L,
+                                   [](long sum, const auto &plan) { return sum + plan->cost; });
+        }
+
+        /** Lowers the cost of a conflict-free node by best-response sweeps, then reports it. */
+        void finish(HighLevelNode &node, TaskAssignmentSolution &solution)
+        {
+            const unsigned int sweeps = owner_.improvementSweeps_;
+            if ((sweeps > 0 || owner_.improvementIterations_ > 0) && !ptc_())
+            {
+                PriorityRepair &repair = priorityRepair();
+                PlanSet plans = node.plans;
+                long saved = repair.improve(plans, sweeps);
+                if (owner_.improvementIterations_ > 0 && !repair.aborted())
+                {
+                    std::mt19937 random(0);
+                    saved += repair.reduce(plans, 0, owner_.improvementIterations_, random, leastCost(node));
+                }
+                lowLevelExpansions_ += repair.expansions() - countedRepairExpansions_;
+                countedRepairExpansions_ = repair.expansions();
+                // The sweeps only ever take paths that avoid everyone else; the scan guards that rule.
+                if (saved > 0 && scanner_.firstConflict(plans, tasks_))
+                    OMPL_ERROR("%s: the improved plans have a conflict; returning the search's own",
+                               owner_.getName().c_str());
+                else if (saved > 0)
+                {
+                    node.plans = std::move(plans);
+                    node.cost = totalCost(node.plans);
+                    costSaved_ = saved;
+                }
+            }
+            fillSolution(node, solution);
+        }
+
         void fillSolution(const HighLevelNode &node, TaskAssignmentSolution &solution) const
         {
             const GridMap &grid = *problem_.grid;
@@ -490,6 +670,12 @@ namespace ompl_pushr
         std::size_t lowLevelExpansions_{0};
         std::size_t rootsOpened_{0};
         std::size_t bypasses_{0};
+        std::unique_ptr<PriorityRepair> repair_;
+        std::size_t nextRepairAt_{0};  ///< high-level expansions before the next repair; 0 = never
+        std::size_t repairsTried_{0};
+        std::size_t repairsSucceeded_{0};
+        std::size_t countedRepairExpansions_{0};
+        long costSaved_{0};
     };
 
     ECBSTA::ECBSTA(TaskAssignmentProblem problem) : problem_(std::move(problem))
@@ -516,6 +702,17 @@ namespace ompl_pushr
             [this] { return getMaxAssignments(); });
         params_.declareParam<bool>(
             "target_reasoning", [this](bool on) { setTargetReasoning(on); }, [this] { return getTargetReasoning(); });
+        params_.declareParam<unsigned int>(
+            "repair_after", [this](unsigned int n) { setRepairAfter(n); }, [this] { return getRepairAfter(); });
+        params_.declareParam<unsigned int>(
+            "improvement_sweeps", [this](unsigned int n) { setImprovementSweeps(n); },
+            [this] { return getImprovementSweeps(); });
+        params_.declareParam<unsigned int>(
+            "improvement_iterations", [this](unsigned int n) { setImprovementIterations(n); },
+            [this] { return getImprovementIterations(); });
+        params_.declareParam<unsigned int>(
+            "repair_iterations", [this](unsigned int n) { setRepairIterations(n); },
+            [this] { return getRepairIterations(); });
     }
 
     ECBSTA::~ECBSTA() = default;

@@ -108,6 +108,81 @@ namespace ompl_pushr::ecbsta
         return conflicts;
     }
 
+    OccupancyGrid::OccupancyGrid(std::size_t cellCount, const std::vector<TaskCells> &tasks)
+        : cellCount_(cellCount), tasks_(tasks), restOwner_(cellCount, -1), pickupTimes_(cellCount)
+    {
+    }
+
+    void OccupancyGrid::grow(int horizon)
+    {
+        owner_.resize(static_cast<std::size_t>(horizon) * cellCount_, -1);
+        for (int t = horizon_; t < horizon; ++t)
+            for (std::size_t cell = 0; cell < cellCount_; ++cell)
+                owner_[static_cast<std::size_t>(t) * cellCount_ + cell] = restOwner_[cell];
+        horizon_ = horizon;
+    }
+
+    void OccupancyGrid::add(std::size_t robot, const AgentPlan &plan)
+    {
+        if (plan.restTime() > horizon_)
+            grow(plan.restTime());
+        for (int t = 0; t < horizon_; ++t)
+            owner_[static_cast<std::size_t>(t) * cellCount_ + static_cast<std::size_t>(plan.cellAt(t))] =
+                static_cast<int>(robot);
+        restOwner_[static_cast<std::size_t>(plan.cells.back())] = static_cast<int>(robot);
+        if (plan.task >= 0 && tasks_[static_cast<std::size_t>(plan.task)].holdsBlock)
+            pickupTimes_[static_cast<std::size_t>(tasks_[static_cast<std::size_t>(plan.task)].pickupCell())].push_back(
+                plan.pickupTime);
+    }
+
+    void OccupancyGrid::remove(std::size_t robot, const AgentPlan &plan)
+    {
+        const int who = static_cast<int>(robot);
+        for (int t = 0; t < horizon_; ++t)
+        {
+            int &owner = owner_[static_cast<std::size_t>(t) * cellCount_ + static_cast<std::size_t>(plan.cellAt(t))];
+            if (owner == who)
+                owner = -1;
+        }
+        if (restOwner_[static_cast<std::size_t>(plan.cells.back())] == who)
+            restOwner_[static_cast<std::size_t>(plan.cells.back())] = -1;
+        if (plan.task >= 0 && tasks_[static_cast<std::size_t>(plan.task)].holdsBlock)
+        {
+            auto &times =
+                pickupTimes_[static_cast<std::size_t>(tasks_[static_cast<std::size_t>(plan.task)].pickupCell())];
+            const auto found = std::find(times.begin(), times.end(), plan.pickupTime);
+            if (found != times.end())
+                times.erase(found);
+        }
+    }
+
+    bool OccupancyGrid::blocked(int time, int cell) const
+    {
+        if (occupied(time, cell))
+            return true;
+        if (time < 1)
+            return false;
+        const auto &times = pickupTimes_[static_cast<std::size_t>(cell)];
+        return std::any_of(times.begin(), times.end(), [time](int pickupTime) { return time < pickupTime; });
+    }
+
+    bool OccupancyGrid::swapped(int time, int from, int to) const
+    {
+        const int other = ownerAt(time, to);
+        return other >= 0 && ownerAt(time + 1, from) == other;
+    }
+
+    bool OccupancyGrid::restForbidden(int time, int cell) const
+    {
+        if (restOwner_[static_cast<std::size_t>(cell)] >= 0)
+            return true;
+        for (int t = time + 1; t < horizon_; ++t)
+            if (occupied(t, cell))
+                return true;
+        const auto &times = pickupTimes_[static_cast<std::size_t>(cell)];
+        return std::any_of(times.begin(), times.end(), [time](int pickupTime) { return pickupTime > time + 1; });
+    }
+
     namespace
     {
         struct SearchNode
@@ -231,17 +306,19 @@ namespace ompl_pushr::ecbsta
         const auto mayRest = [&](int cell, int waypoint, int time, bool entered)
         {
             if (waypoint != waypointCount || (task && cell != task->finalCell()) || time <= lastConstraint(cell) ||
-                (!closedFrom.empty() && closedFrom.count(cell)))
+                (!closedFrom.empty() && closedFrom.count(cell)) ||
+                (request.obstacles && request.obstacles->restForbidden(time, cell)))
                 return false;
             return entered || restAfter.empty() || !restAfter.count(cell);
         };
 
         const int startWaypoint = advance(0, request.start);
         if (vertexConstraints.count(cellTimeKey(0, request.start)) || isClosed(request.start, 0) ||
+            (request.obstacles && request.obstacles->blocked(0, request.start)) ||
             missesDeadline(request.start, startWaypoint, 0))
             return result;
         const int startH = heuristic(request.start, startWaypoint, 0);
-        if (startH == GridDistanceCache::kUnreachable)
+        if (startH == GridDistanceCache::kUnreachable || startH > request.costLimit)
             return result;
 
         std::vector<SearchNode> nodes;
@@ -366,8 +443,15 @@ namespace ompl_pushr::ecbsta
                 const int waypoint = advance(current.waypoint, next);
                 if (missesDeadline(next, waypoint, nextTime))
                     continue;
+                if (request.obstacles &&
+                    (request.obstacles->blocked(nextTime, next) ||
+                     (moves && request.obstacles->swapped(current.time, current.cell, next)) ||
+                     (holdsBlock && waypoint == 0 && request.obstacles->occupied(nextTime, task->pickupCell()))))
+                    continue;
                 const int h = heuristic(next, waypoint, nextTime);
-                if (h == GridDistanceCache::kUnreachable || nextTime + h > timeCap)
+                const int g = current.g + (moves || !waitIsFree ? 1 : 0);
+                if (h == GridDistanceCache::kUnreachable || nextTime + h > timeCap ||
+                    static_cast<long>(g) + h > request.costLimit)
                     continue;
                 int conflicts =
                     current.conflicts + others.occupancy(nextTime, next) + others.pendingBlocks(nextTime, next);
@@ -375,7 +459,7 @@ namespace ompl_pushr::ecbsta
                     conflicts += others.swaps(current.time, current.cell, next);
                 if (holdsBlock && waypoint == 0)
                     conflicts += others.occupancy(nextTime, task->pickupCell());
-                addState(next, nextTime, waypoint, current.g + (moves || !waitIsFree ? 1 : 0), h, conflicts, id, moves);
+                addState(next, nextTime, waypoint, g, h, conflicts, id, moves);
             }
         }
         return result;

@@ -2,6 +2,7 @@
 #ifndef OMPL_PUSHR_ASSIGNMENT_SRC_LOW_LEVEL_SEARCH_H
 #define OMPL_PUSHR_ASSIGNMENT_SRC_LOW_LEVEL_SEARCH_H
 
+#include <climits>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -46,6 +47,44 @@ namespace ompl_pushr::ecbsta
         std::vector<std::vector<int>> pickupTimesByCell_;      ///< empty if no other robot carries a block
     };
 
+    /** Where the other robots are, as hard obstacles: who is in which cell at which time, for a set of
+        plans without conflicts among themselves (so a cell holds at most one robot at a time). Kept up
+        to date as plans are added and removed; the same rules as ConflictScanner. */
+    class OccupancyGrid
+    {
+    public:
+        OccupancyGrid(std::size_t cellCount, const std::vector<TaskCells> &tasks);
+
+        void add(std::size_t robot, const AgentPlan &plan);
+        void remove(std::size_t robot, const AgentPlan &plan);
+
+        /** A robot in \e cell at \e time (resting robots included). */
+        bool occupied(int time, int cell) const { return ownerAt(time, cell) >= 0; }
+        /** Occupied, or a block there that its robot has not collected yet. */
+        bool blocked(int time, int cell) const;
+        /** A robot moving to -> from while one moves from -> to, time -> time + 1. */
+        bool swapped(int time, int from, int to) const;
+        /** Coming to rest in \e cell at \e time would meet a robot there later, one resting there, or
+            a block there collected later. */
+        bool restForbidden(int time, int cell) const;
+
+    private:
+        int ownerAt(int time, int cell) const
+        {
+            return time < horizon_
+                       ? owner_[static_cast<std::size_t>(time) * cellCount_ + static_cast<std::size_t>(cell)]
+                       : restOwner_[static_cast<std::size_t>(cell)];
+        }
+        void grow(int horizon);
+
+        std::size_t cellCount_;
+        const std::vector<TaskCells> &tasks_;
+        int horizon_{0};                             ///< from this time on every robot rests
+        std::vector<int> owner_;                     ///< [time * cellCount + cell] for time < horizon: robot or -1
+        std::vector<int> restOwner_;                 ///< per cell: the robot resting there, or -1
+        std::vector<std::vector<int>> pickupTimes_;  ///< per block cell: when its robot collects it
+    };
+
     struct LowLevelRequest
     {
         const GridDistanceCache *distances{nullptr};
@@ -53,10 +92,14 @@ namespace ompl_pushr::ecbsta
         const TaskCells *task{nullptr};  ///< null: no task, rest anywhere
         const Constraints *constraints{nullptr};
         const ReservationTable *others{nullptr};
+        /** Optional: robots the path must not meet at all (the conflicts with others still counted). */
+        const OccupancyGrid *obstacles{nullptr};
         double suboptimality{1.0};
         /** Waiting in the final cell after the task is done costs nothing (the original library's
             objective); otherwise every step costs one and a path costs its rest time. */
         bool goalWaitsFree{false};
+        /** Paths dearer than this are not searched for (NoPath then means "none this cheap"). */
+        int costLimit{INT_MAX};
         const ompl::base::PlannerTerminationCondition *ptc{nullptr};
     };
 

@@ -87,9 +87,33 @@ namespace ompl_pushr
         void setTargetReasoning(bool on) { targetReasoning_ = on; }
         bool getTargetReasoning() const { return targetReasoning_; }
 
+        /** \brief Priority repair (default after 64 high-level expansions; 0 = never): when the search
+            has expanded this many nodes, the node taken from focal has its conflicting robots replanned
+            one at a time, each optimally against all the others as obstacles (in a few orders, then all
+            robots). A conflict-free result within the focal threshold is returned; the bound still
+            holds. Further attempts come after twice as many expansions each time. */
+        void setRepairAfter(unsigned int expansions) { repairAfter_ = expansions; }
+        unsigned int getRepairAfter() const { return repairAfter_; }
+
+        /** \brief Large-neighbourhood iterations of a repair (default 200): when the repaired plans cost
+            more than the focal threshold, groups of robots are replanned to bring the cost down. */
+        void setRepairIterations(unsigned int iterations) { repairIterations_ = iterations; }
+        unsigned int getRepairIterations() const { return repairIterations_; }
+
+        /** \brief Best-response sweeps over the solution (default 2; 0 = none): each robot in turn takes
+            its optimal path against the others when that is cheaper. The cost only falls, the paths stay
+            conflict-free. */
+        void setImprovementSweeps(unsigned int sweeps) { improvementSweeps_ = sweeps; }
+        unsigned int getImprovementSweeps() const { return improvementSweeps_; }
+
+        /** \brief Large-neighbourhood iterations on the solution after the sweeps (default 100; 0 =
+            none): groups of robots are replanned together and kept when the cost falls. */
+        void setImprovementIterations(unsigned int iterations) { improvementIterations_ = iterations; }
+        unsigned int getImprovementIterations() const { return improvementIterations_; }
+
         /** \brief The tunable parameters by name ("suboptimality", "max_assignments",
-            "target_reasoning"), for OMPL-style
-            configuration and benchmark logs. */
+            "target_reasoning", "repair_after", "repair_iterations", "improvement_sweeps", "improvement_iterations"),
+           for OMPL-style configuration and benchmark logs. */
         ompl::base::ParamSet &params() { return params_; }
         const ompl::base::ParamSet &params() const { return params_; }
 
@@ -108,6 +132,10 @@ namespace ompl_pushr
         double suboptimality_{1.3};
         unsigned int maxAssignments_{0};
         bool targetReasoning_{false};
+        unsigned int repairAfter_{64};
+        unsigned int improvementSweeps_{2};
+        unsigned int repairIterations_{200};
+        unsigned int improvementIterations_{100};
         ompl::base::ParamSet params_;
     };
 }  // namespace ompl_pushr

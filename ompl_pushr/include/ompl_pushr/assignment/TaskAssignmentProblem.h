@@ -61,6 +61,11 @@ namespace ompl_pushr
         std::size_t highLevelExpansions{0};
         std::size_t lowLevelExpansions{0};
         std::size_t assignmentsOpened{0};  ///< root nodes created, one per assignment tried
+        /** \brief Whether the solution came from a priority repair (ECBSTA::setRepairAfter) rather than
+            from a conflict-free search node. */
+        bool repaired{false};
+        /** \brief Cost the improvement after the search saved (ECBSTA::setImprovementSweeps). */
+        long improvementSaved{0};
 
         bool solved() const { return status == PlanningStatus::Solved; }
         /** \brief Largest path cost. */
