@@ -114,6 +114,37 @@ TEST(PlanAndTrackAlgorithm, GpTurnsInterRobotAvoidanceOffAndUsesTheManualAssignm
     EXPECT_TRUE(gpcaRun.success);
 }
 
+TEST(PlanAndTrackAlgorithm, EveryAlgorithmHasTheSameTimeBudgetPerRound)
+{
+    // The original autotest's rule for every system: a trial may take 50 s per assignment round. A plan
+    // longer than the budget fails as a timeout; with no common budget the plan's own makespan rules.
+    const Scenario s = scenario("ex1");
+    const AlgorithmRegistry registry = AlgorithmRegistry::standard();
+    AlgorithmContext context;
+    context.plans = std::make_shared<PlanCache>();
+    for (const char *name : {"pushr", "gp-ca", "gp", "ta-lc", "lc"})
+    {
+        const PreparedAlgorithm prepared = registry.find(name)->prepare(s, context);
+        ASSERT_TRUE(prepared.runner) << name << ": " << prepared.failure;
+        EXPECT_DOUBLE_EQ(prepared.runner->getOptions().timeLimit, 50.0) << name;
+    }
+    const PreparedAlgorithm pushr = registry.find("pushr")->prepare(s, context);
+    ASSERT_GT(pushr.plan->makespan, 15.0);
+    EXPECT_TRUE(pushr.runner->run(1).success);
+
+    context.timePerRound = 15.0;
+    const PreparedAlgorithm hurried = registry.find("pushr")->prepare(s, context);
+    const TrialMetrics late = hurried.runner->run(1);
+    EXPECT_FALSE(late.success);
+    EXPECT_TRUE(late.timeout);
+
+    context.timePerRound = 0.0;
+    const PreparedAlgorithm own = registry.find("pushr")->prepare(s, context);
+    EXPECT_DOUBLE_EQ(own.runner->getOptions().timeLimit, 0.0);  // the plan's makespan plus slack
+    EXPECT_TRUE(own.runner->run(1).success);
+    EXPECT_DOUBLE_EQ(registry.find("lc")->prepare(s, context).runner->getOptions().timeLimit, 50.0);
+}
+
 TEST(LocalControlAlgorithm, TaLcDeliversATwoRobotScenarioWithoutAPlan)
 {
     const Scenario s = scenario("ex1");
@@ -127,11 +158,11 @@ TEST(LocalControlAlgorithm, TaLcDeliversATwoRobotScenarioWithoutAPlan)
     EXPECT_EQ(lc.plan, nullptr);
     EXPECT_EQ(talc.blocksOfRobot, (std::vector<std::vector<int>>{{0}, {1}}));
     EXPECT_EQ(lc.blocksOfRobot, (std::vector<std::vector<int>>{{1}, {0}}));
-    EXPECT_DOUBLE_EQ(talc.runner->getOptions().timeLimit, context.localTimePerRound);
+    EXPECT_DOUBLE_EQ(talc.runner->getOptions().timeLimit, context.timePerRound);
     const TrialMetrics metrics = talc.runner->run(perturbStarts(talc.runner->planStarts(), 0.05, 0.0, 7), 7);
     EXPECT_TRUE(metrics.success) << "collision " << metrics.collision << ", timeout " << metrics.timeout;
     EXPECT_FALSE(metrics.timeout);
-    EXPECT_LT(metrics.makespan, context.localTimePerRound);
+    EXPECT_LT(metrics.makespan, context.timePerRound);
     for (double error : metrics.blockErrors)
         EXPECT_LE(error, kBlockGoalTolerance);
 }

@@ -239,9 +239,9 @@ namespace ompl_pushr::cli
                 const AblationStudyInfo &info = infos[f];
                 const std::string where = folders[f] + "/study.json";
                 if (info.seed != first.seed || info.trials != first.trials ||
-                    info.perturbRadius != first.perturbRadius || info.manualAssignment != first.manualAssignment ||
-                    info.scenarios != first.scenarios || info.algorithms != first.algorithms ||
-                    info.shardCount != first.shardCount)
+                    info.perturbRadius != first.perturbRadius || info.timePerRound != first.timePerRound ||
+                    info.manualAssignment != first.manualAssignment || info.scenarios != first.scenarios ||
+                    info.algorithms != first.algorithms || info.shardCount != first.shardCount)
                     throw InputError(where, "study", "belongs to another study than " + folders.front());
                 if (!shards.insert(info.shardIndex).second)
                     throw InputError(where, "shard", "is given twice", std::to_string(info.shardIndex + 1));
@@ -330,6 +330,9 @@ namespace ompl_pushr::cli
         line.number("perturb", &options.perturbRadius, Range<double>::between(0.0, 1.0),
                     "start perturbation radius, metres");
         line.timeLimit(&timeLimit, "seconds of planning per scenario and algorithm");
+        line.number("time-per-round", &options.context.timePerRound, Range<double>::between(0.0, 1e6),
+                    "simulated seconds a trial may take per assignment round, for every algorithm (the original "
+                    "autotest's 50); 0 = plans get their makespan plus slack, controllers without a plan 50");
         line.add()("shard", po::value<std::string>(&shard),
                    "K/N: run only the K-th of N disjoint slices of the trials");
         line.add()("merge", po::value<std::vector<std::string>>()->multitoken(),
@@ -372,6 +375,7 @@ namespace ompl_pushr::cli
                 info.seed = options.seed;
                 info.trials = options.trials;
                 info.perturbRadius = options.perturbRadius;
+                info.timePerRound = options.context.timePerRound;
                 info.manualAssignment = manual;
                 info.shardIndex = options.shardIndex;
                 info.shardCount = options.shardCount;

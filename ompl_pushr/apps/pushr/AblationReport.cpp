@@ -100,6 +100,7 @@ namespace ompl_pushr::cli
         return {{"seed", seed},
                 {"trials", trials},
                 {"perturb_m", perturbRadius},
+                {"time_per_round_s", timePerRound},
                 {"manual_assignment", manualAssignment},
                 {"shard", std::to_string(shardIndex + 1) + "/" + std::to_string(shardCount)},
                 {"scenarios", scenarios},
@@ -116,6 +117,7 @@ namespace ompl_pushr::cli
             info.seed = json.at("seed").get<std::uint64_t>();
             info.trials = json.at("trials").get<std::size_t>();
             info.perturbRadius = json.at("perturb_m").get<double>();
+            info.timePerRound = json.at("time_per_round_s").get<double>();
             info.manualAssignment = json.at("manual_assignment").get<std::string>();
             const std::string shard = json.at("shard").get<std::string>();
             const std::size_t slash = shard.find('/');
@@ -282,8 +284,12 @@ namespace ompl_pushr::cli
             const bool rate = spec.unit.empty();
             std::ostringstream md, csv;
             md << "# " << spec.title << "\n\n"
-               << info.trials << " trials per cell, start perturbation " << info.perturbRadius << " m, seed "
-               << info.seed << ", manual TA = " << info.manualAssignment
+               << info.trials << " trials per cell, start perturbation " << info.perturbRadius << " m, ";
+            if (info.timePerRound > 0.0)
+                md << "at most " << info.timePerRound << " s per assignment round (every algorithm)";
+            else
+                md << "each algorithm's own time budget";
+            md << ", seed " << info.seed << ", manual TA = " << info.manualAssignment
                << ". Each cell: ours (the paper's in parentheses).\n\n| algorithm |";
             for (const std::string &scenario : info.scenarios)
             {

@@ -21,6 +21,7 @@ namespace ompl_pushr::cli
         std::uint64_t seed{1};
         std::size_t trials{0};
         double perturbRadius{0.05};
+        double timePerRound{50.0};  ///< trial budget per assignment round, s (0 = each algorithm's own)
         std::string manualAssignment;
         std::size_t shardIndex{0};  ///< 0-based
         std::size_t shardCount{1};

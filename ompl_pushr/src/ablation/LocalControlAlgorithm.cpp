@@ -35,7 +35,10 @@ namespace ompl_pushr
 
             TrialOptions trial = context.trial;
             trial.physics = scenario.physics;
-            trial.timeLimit = context.localTimePerRound * static_cast<double>(rounds);
+            // Without a plan there is no makespan to measure a budget by: the original's 50 s per round.
+            constexpr double kOriginalTimePerRound = 50.0;
+            trial.timeLimit = context.timePerRound > 0.0 ? context.trialTimeLimit(rounds)
+                                                         : kOriginalTimePerRound * static_cast<double>(rounds);
             const Environment environment = scenario.staticEnvironment();
             std::vector<Pose2> starts;
             for (const Robot &robot : scenario.robots)

@@ -1,5 +1,6 @@
 #include "ompl_pushr/ablation/PlanAndTrackAlgorithm.h"
 
+#include <algorithm>
 #include <exception>
 
 #include "ompl_pushr/ablation/ManualAssignment.h"
@@ -65,6 +66,13 @@ namespace ompl_pushr
             TrialOptions options = context.trial;
             options.physics = scenario.physics;
             options.mpc = mpcParameters(context);
+            if (context.timePerRound > 0.0)
+            {
+                std::size_t rounds = 1;
+                for (const std::vector<int> &blocks : plan.blocksOfRobot)
+                    rounds = std::max(rounds, blocks.size());
+                options.timeLimit = context.trialTimeLimit(rounds);
+            }
             prepared.runner = std::make_shared<const TrialRunner>(plan.trajectories, scenario.blocks,
                                                                   scenario.staticEnvironment(), options);
         }

@@ -243,7 +243,7 @@ namespace ompl_pushr
                 ++highLevelExpansions_;
 
                 const std::optional<Conflict> conflict = scanner_.firstConflict(node->plans, tasks_);
-                if (!conflict || (nextRepairAt_ != 0 && highLevelExpansions_ >= nextRepairAt_ && repair(*node)))
+                if (!conflict || (repairDue() && repair(*node)))
                 {
                     finish(*node, solution);
                     return;
@@ -470,6 +470,10 @@ namespace ompl_pushr
             few orders, then everyone). Any conflict-free result within the focal threshold keeps the
             bound, since the threshold is at most w times the lower bound. True if \e node now holds
             such plans. The budget doubles after each attempt, so repairs cost a bounded share. */
+        /** A repair is due after the first repairAfter high-level expansions, then after twice as many
+            each time: a search that runs for E expansions tries at most log2(E / repairAfter) + 1. */
+        bool repairDue() const { return nextRepairAt_ != 0 && highLevelExpansions_ >= nextRepairAt_; }
+
         bool repair(HighLevelNode &node)
         {
             nextRepairAt_ *= 2;

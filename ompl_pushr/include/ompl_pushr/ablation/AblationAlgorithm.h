@@ -1,6 +1,7 @@
 #ifndef OMPL_PUSHR_ABLATION_ABLATION_ALGORITHM_H
 #define OMPL_PUSHR_ABLATION_ABLATION_ALGORITHM_H
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <memory>
@@ -60,9 +61,18 @@ namespace ompl_pushr
         TrialOptions trial;
         /** \brief The local controller's parameters. */
         LocalControllerParameters local;
-        /** \brief Simulated seconds per assignment round for controllers without a plan (the original's
-            autotest timeout: 50 s per round). */
-        double localTimePerRound{50.0};
+        /** \brief Simulated seconds a trial may take per assignment round, the same for every algorithm
+            (the original's autotest timeout: 50 s per round, for every system it ran). 0 = no common
+            budget: algorithms with a plan get its makespan plus the trial's slack, and controllers
+            without one 50 s per round. */
+        double timePerRound{50.0};
+
+        /** \brief The simulated time limit of a trial for \e rounds assignment rounds (0 = the trial's
+            own rule; see timePerRound). */
+        double trialTimeLimit(std::size_t rounds) const
+        {
+            return timePerRound * static_cast<double>(std::max<std::size_t>(rounds, 1));
+        }
         ManualAssignment manualAssignment{ManualAssignment::Median};
         /** \brief Shared plans; may be null (every algorithm plans for itself). */
         std::shared_ptr<PlanCache> plans;

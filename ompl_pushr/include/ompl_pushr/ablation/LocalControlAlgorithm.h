@@ -9,7 +9,7 @@ namespace ompl_pushr
 {
     /** \brief No global plan: one LocalController per robot, pushing its assigned blocks in order. With
         manual TA this is the paper's LC, with ECBS-TA's assignment TA-LC. Trials end after
-        AlgorithmContext::localTimePerRound simulated seconds per assignment round. */
+        AlgorithmContext::timePerRound simulated seconds per assignment round (50 s if that is 0). */
     class LocalControlAlgorithm : public AblationAlgorithm
     {
     public:
