@@ -165,6 +165,9 @@ namespace ompl_pushr::ecbsta
             total += plan->cost;
         const long start = total;
         const std::size_t groupSize = std::min(kGroupSize, plans.size());
+        // With few robots every group is all of them, and a few orders are all there is to try.
+        if (groupSize == plans.size())
+            iterations = std::min<unsigned int>(iterations, static_cast<unsigned int>(plans.size()));
         for (unsigned int iteration = 0; iteration < iterations && total > target && groupSize > 1; ++iteration)
         {
             std::vector<std::size_t> group = neighbourhood(plans, groupSize, random, leastCost);

@@ -42,6 +42,14 @@ namespace ompl_pushr
        pass that cell later. Target reasoning (Li et al. 2020) is available, off by default
        (setTargetReasoning).
 
+       Where focal search stalls (every node within the bound keeps a few conflicts), a priority repair
+       (setRepairAfter) replans the conflicting robots of the node taken from focal one at a time, each
+       optimally against all the others as obstacles, and returns the result when it is conflict-free
+       and within the focal threshold; large-neighbourhood steps (groups of robots replanned together,
+       as in MAPF-LNS, Li et al. 2021) help it fit. Every solution is then improved by best-response
+       sweeps and a few such steps (setImprovementSweeps, setImprovementIterations); they keep the
+       assignment and only lower the cost, so the bound holds throughout.
+
        Determinism and ties: assignments of equal cost come in AssignmentEnumerator's order (nearest
        the identity robot k -> task k first); the first conflict is the earliest, vertex before block
        before edge, lower robot indices first; the high-level focal list prefers fewer conflicts, then
@@ -53,6 +61,8 @@ namespace ompl_pushr
        Assignment, AAMAS 2018.
        M. Barer, G. Sharon, R. Stern, A. Felner, Suboptimal Variants of the Conflict-Based Search
        Algorithm for the Multi-Agent Pathfinding Problem, SoCS 2014 (ECBS).
+       J. Li, Z. Chen, D. Harabor, P. J. Stuckey, S. Koenig, Anytime Multi-Agent Path Finding via Large
+       Neighborhood Search, IJCAI 2021 (the neighbourhood steps).
        Z. Talia et al., PuSHR: A Multirobot System for Nonprehensile Rearrangement (the block conflict).
     */
     class ECBSTA
