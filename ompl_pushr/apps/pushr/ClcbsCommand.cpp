@@ -18,6 +18,7 @@
 #include "ompl_pushr/io/ScenarioJson.h"
 #include "ompl_pushr/multirobot/CLCBSSearch.h"
 #include "ompl_pushr/multirobot/MultiRobotSetup.h"
+#include "ompl_pushr/multirobot/MultiRobotShortcutter.h"
 #include "ompl_pushr/multirobot/MultiRobotStateSpace.h"
 #include "ompl_pushr/multirobot/PlannerRegistry.h"
 #include "ompl_pushr/multirobot/PrioritizedSearch.h"
@@ -99,13 +100,15 @@ namespace ompl_pushr::cli
         CommandLine line(
             "clcbs",
             "usage: pushr clcbs INSTANCE.yaml -o SOLUTION.yaml [--time-limit S] [--batch K] [--planner NAME] "
-            "[--priority-after N] [--format auto|clcbs|csdo] [--clock wall|cpu] [--json]\n\n"
+            "[--priority-after N] [--format auto|clcbs|csdo] [--clock wall|cpu] [--shortcut] [--json]\n\n"
             "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format, or CSDO's: obstacles [x, y, r], yaw "
             "counter-clockwise) with the original's car, checks the plan with the independent plan validator and "
             "writes it in the original's output schema, yaw in the instance's convention (makespan and flowtime in "
             "its units: steps * 2.118). --planner takes clcbs, pp (prioritized) or any planner of the registry "
             "(ompl_pushr/multirobot/PlannerRegistry.h); a stock OMPL planner then plans the joint space as a "
-            "centralised baseline. Exit 0 solved and "
+            "centralised baseline. --shortcut shortens the plan of clcbs or pp afterwards (MultiRobotShortcutter: "
+            "steering-curve shortcuts, each re-checked against every other car; no car arrives later) within the "
+            "same time limit; makespan and flowtime are then the shortened plan's. Exit 0 solved and "
             "validated, 3 timeout or infeasible (no "
             "output file), 4 if the plan fails validation (a planner bug)");
         double timeLimit = 60.0;
@@ -128,6 +131,7 @@ namespace ompl_pushr::cli
         line.choice("clock", &clock, {"wall", "cpu"},
                     "what the time limit counts: wall-clock seconds, or this process's CPU seconds (for "
                     "comparisons on a shared machine)");
+        line.flag("shortcut", "shorten the plan after the search (clcbs and pp plans; see MultiRobotShortcutter.h)");
         line.flag("json", "print one JSON object instead of the summary");
         line.input("instance", "instance file");
 
@@ -180,6 +184,14 @@ namespace ompl_pushr::cli
                     }
 
                 const double searchCpu = processCpuSeconds() - cpuBefore;
+                const bool shortcut = line.has("shortcut") && solution.solved();
+                ShortcutStatistics shortcutStatistics;
+                if (shortcut)
+                {
+                    MultiRobotShortcutter shortcutter(instance.problem, parameters);
+                    solution = shortcutter.shortcut(solution, ptc);
+                    shortcutStatistics = shortcutter.getStatistics();
+                }
                 PlanValidationReport report;
                 if (solution.solved())
                     report = validatePlan(instance.problem, solution.trajectories);
@@ -210,6 +222,19 @@ namespace ompl_pushr::cli
                         {"high_level_expansions", solution.highLevelExpansions},
                         {"low_level_expansions", solution.lowLevelExpansions},
                         {"conflicts", solution.conflicts}};
+                    if (shortcut)
+                    {
+                        // In the original's units, as makespan and flowtime above.
+                        const double speed = instance.problem.speed;
+                        out["shortcut"] = {{"seconds", shortcutStatistics.runtime},
+                                           {"attempts", shortcutStatistics.attempts},
+                                           {"accepted", shortcutStatistics.accepted},
+                                           {"steps_saved", shortcutStatistics.stepsSaved},
+                                           {"makespan_before", shortcutStatistics.makespanBefore * speed},
+                                           {"flowtime_before", shortcutStatistics.flowtimeBefore * speed},
+                                           {"reverted", shortcutStatistics.reverted},
+                                           {"skipped", shortcutStatistics.skipped}};
+                    }
                     if (solution.solved())
                     {
                         out["violations"] = report.violations;
@@ -226,6 +251,15 @@ namespace ompl_pushr::cli
                     if (!solution.message.empty())
                         std::cout << " (" << solution.message << ")";
                     std::cout << "\n";
+                    if (shortcut)
+                        std::cout << "shortcut: " << shortcutStatistics.accepted << " of "
+                                  << shortcutStatistics.attempts << " tried in " << shortcutStatistics.runtime
+                                  << " s, makespan " << shortcutStatistics.makespanBefore * instance.problem.speed
+                                  << " -> " << statistics.makespan << ", flowtime "
+                                  << shortcutStatistics.flowtimeBefore * instance.problem.speed << " -> "
+                                  << statistics.flowtime
+                                  << (shortcutStatistics.skipped.empty() ? "" : " (skipped: " + shortcutStatistics.skipped + ")")
+                                  << "\n";
                     if (solution.solved())
                         std::cout << "makespan " << statistics.makespan << ", flowtime " << statistics.flowtime
                                   << ", cost " << statistics.cost << " (the original's units)\n"

@@ -10,12 +10,14 @@ ompl_pushr_add_library(multirobot
         MultiRobotGoal.cpp
         MultiRobotPathLengthObjective.cpp
         MultiRobotSetup.cpp
+        MultiRobotShortcutter.cpp
         MultiRobotPlanner.cpp
         CLCBS.cpp
         PrioritizedPlanner.cpp
         PlannerRegistry.cpp
         detail/StaticObstacleIndex.cpp
         detail/HolonomicHeuristic.cpp
+        detail/SteeringSteps.cpp
         detail/SpaceTimeAStar.cpp
         detail/PlanningContext.cpp
         detail/ConstraintTreeSearch.cpp

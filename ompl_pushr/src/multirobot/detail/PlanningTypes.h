@@ -1,6 +1,7 @@
 #ifndef OMPL_PUSHR_MULTIROBOT_DETAIL_PLANNING_TYPES_H
 #define OMPL_PUSHR_MULTIROBOT_DETAIL_PLANNING_TYPES_H
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -54,6 +55,45 @@ namespace ompl_pushr::detail
             return makeSwept(model.footprint, robotInflation, pose, motion);
         }
     };
+
+    /** \brief CL-CBS's cost of one driving step of signed \e length: |length| times the turning penalty
+        for an arc (\e turn != 0), the hard-turning one for a left-right switch, the reversing one in
+        reverse (\e gear < 0) and the direction-change one for a gear switch (\e lastGear 0 = none yet). */
+    inline double motionCost(const CLCBSParameters &p, double length, int turn, int gear, int lastTurn, int lastGear)
+    {
+        double cost = std::abs(length);
+        if (turn != 0)
+            cost *= p.penaltyTurning;
+        if (turn * lastTurn < 0)
+            cost *= p.penaltyHardTurning;
+        if (gear < 0)
+            cost *= p.penaltyReversing;
+        if (lastGear != 0 && gear != lastGear)
+            cost *= p.penaltyDirectionChange;
+        return cost;
+    }
+
+    /** \brief The low level's cost of a sequence of motions from a start: driving steps by motionCost(),
+        a wait one step length (waits leave the last turn and gear as they were). */
+    inline double motionsCost(const CLCBSParameters &p, double stepLength, const std::vector<ArcMotion> &motions)
+    {
+        double cost = 0.0;
+        int lastTurn = 0, lastGear = 0;
+        for (const ArcMotion &motion : motions)
+        {
+            if (motion.isStill())
+            {
+                cost += stepLength;
+                continue;
+            }
+            const int turn = motion.curvature > 0.0 ? 1 : (motion.curvature < 0.0 ? -1 : 0);
+            const int gear = motion.length < 0.0 ? -1 : 1;
+            cost += motionCost(p, motion.length, turn, gear, lastTurn, lastGear);
+            lastTurn = turn;
+            lastGear = gear;
+        }
+        return cost;
+    }
 
     /** \brief Search-wide values derived from the problem and the parameters. */
     struct SearchSettings

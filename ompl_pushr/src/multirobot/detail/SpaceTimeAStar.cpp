@@ -7,6 +7,7 @@
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 
 #include "ompl_pushr/state_spaces/DubinsCurve.h"
+#include "SteeringSteps.h"
 
 namespace ob = ompl::base;
 
@@ -27,54 +28,6 @@ namespace ompl_pushr::detail
             if (a.g != b.g)
                 return a.g < b.g;
             return a.node > b.node;
-        }
-
-        /** A steering curve piece in metres (negative = reverse) with its curvature. */
-        struct ShotSegment
-        {
-            double curvature;
-            double length;
-        };
-
-        Pose2 poseOf(const ob::State *state)
-        {
-            const auto *se2 = state->as<ob::SE2StateSpace::StateType>();
-            return {se2->getX(), se2->getY(), se2->getYaw()};
-        }
-
-        /** The steering curve from \e from to \e to in pieces: Reeds-Shepp from OMPL, forward-only from
-            shortestDubinsCurve() (OMPL 1.5.2's Dubins solver aborts on nearly straight pairs). */
-        int collectSegments(const RobotPlanningModel &robot, const ob::State *from, const ob::State *to,
-                            ShotSegment (&segments)[5])
-        {
-            int count = 0;
-            const double radius = robot.turningRadius;
-            if (robot.reedsShepp)
-            {
-                const auto *space = static_cast<const ob::ReedsSheppStateSpace *>(robot.steering.get());
-                const ob::ReedsSheppStateSpace::ReedsSheppPath path = space->reedsShepp(from, to);
-                for (int i = 0; i < 5; ++i)
-                {
-                    const double length = path.length_[i] * radius;
-                    if (path.type_[i] == ob::ReedsSheppStateSpace::RS_NOP || std::abs(length) < 1e-9)
-                        continue;
-                    const double curvature =
-                        path.type_[i] == ob::ReedsSheppStateSpace::RS_LEFT
-                            ? 1.0 / radius
-                            : (path.type_[i] == ob::ReedsSheppStateSpace::RS_RIGHT ? -1.0 / radius : 0.0);
-                    segments[count++] = {curvature, length};
-                }
-            }
-            else
-            {
-                const DubinsCurve curve = shortestDubinsCurve(poseOf(from), poseOf(to), radius);
-                if (!std::isfinite(curve.length()))
-                    return -1;
-                for (const CurveSegment &segment : curve.segments(radius))
-                    if (std::abs(segment.length) >= 1e-9)
-                        segments[count++] = {curvatureOf(segment.kind, radius), segment.length};
-            }
-            return count;
         }
 
         void setSE2(ob::State *state, double x, double y, double yaw)
@@ -115,17 +68,7 @@ namespace ompl_pushr::detail
 
     double SpaceTimeAStar::stepCost(double length, int turn, int gear, int lastTurn, int lastGear) const
     {
-        const CLCBSParameters &p = settings_.parameters;
-        double cost = std::abs(length);
-        if (turn != 0)
-            cost *= p.penaltyTurning;
-        if (turn * lastTurn < 0)
-            cost *= p.penaltyHardTurning;
-        if (gear < 0)
-            cost *= p.penaltyReversing;
-        if (lastGear != 0 && gear != lastGear)
-            cost *= p.penaltyDirectionChange;
-        return cost;
+        return motionCost(settings_.parameters, length, turn, gear, lastTurn, lastGear);
     }
 
     void SpaceTimeAStar::prepare(const LowLevelQuery &query)
@@ -289,30 +232,19 @@ namespace ompl_pushr::detail
 
         // Steps of at most one step length, whole segments each (so every step is one arc or one
         // straight, which is what a trajectory point promises).
-        shotPoses_.clear();
-        shotMotions_.clear();
-        Pose2 pose{node.x, node.y, node.yaw};
-        int time = node.time;
+        splitIntoSteps(segments, segmentCount, settings_.stepLength, {node.x, node.y, node.yaw}, shotPoses_,
+                       shotMotions_);
+        const int time = node.time + static_cast<int>(shotMotions_.size());
         int lastTurn = node.lastTurn;
         int lastGear = node.lastGear;
         double cost = node.g;
-        for (int s = 0; s < segmentCount; ++s)
+        for (const ArcMotion &motion : shotMotions_)
         {
-            const double length = segments[s].length;
-            const int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(length) / settings_.stepLength - 1e-9)));
-            const ArcMotion motion{segments[s].curvature, length / pieces};
             const int turn = motion.curvature > 0.0 ? 1 : (motion.curvature < 0.0 ? -1 : 0);
-            const int gear = length < 0.0 ? -1 : 1;
-            for (int k = 0; k < pieces; ++k)
-            {
-                cost += stepCost(motion.length, turn, gear, lastTurn, lastGear);
-                lastTurn = turn;
-                lastGear = gear;
-                shotPoses_.push_back(pose);
-                shotMotions_.push_back(motion);
-                pose = poseAlongArc(pose, motion, 1.0);
-                ++time;
-            }
+            const int gear = motion.length < 0.0 ? -1 : 1;
+            cost += stepCost(motion.length, turn, gear, lastTurn, lastGear);
+            lastTurn = turn;
+            lastGear = gear;
         }
         if (time <= lastGoalBlocked_)
             return false;
