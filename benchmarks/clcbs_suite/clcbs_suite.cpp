@@ -16,6 +16,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -48,6 +49,7 @@ namespace
         std::string format{"auto"};
         std::string clock{"wall"};
         std::string priorityAfter;  // empty: pushr's default
+        bool shortcut{false};       // pushr clcbs --shortcut
         std::string filter;
         std::string csv;
         double memoryLimitMb{4096.0};
@@ -84,6 +86,11 @@ namespace
         double makespan{0.0};          // the original's units
         double flowtime{0.0};
         double cost{0.0};
+        // With --shortcut: the plan's before the pass (the original's units), the pass's seconds and shortcuts.
+        double makespanBefore{0.0};
+        double flowtimeBefore{0.0};
+        double shortcutSeconds{0.0};
+        std::size_t shortcuts{0};
         double peakMb{0.0};
         int exitCode{-1};
         std::string message;
@@ -205,6 +212,8 @@ namespace
                                                   "--clock",       settings_.clock};
             if (!settings_.priorityAfter.empty())
                 arguments.insert(arguments.end(), {"--priority-after", settings_.priorityAfter});
+            if (settings_.shortcut)
+                arguments.push_back("--shortcut");
             const std::string out = outputOf(index, "out").string();
             const std::string err = outputOf(index, "err").string();
             std::cout.flush();
@@ -318,6 +327,16 @@ namespace
                 outcome.makespan = result.value("makespan", 0.0);
                 outcome.flowtime = result.value("flowtime", 0.0);
                 outcome.cost = result.value("cost", 0.0);
+                outcome.makespanBefore = outcome.makespan;
+                outcome.flowtimeBefore = outcome.flowtime;
+                if (result.contains("shortcut"))
+                {
+                    const nlohmann::json &pass = result["shortcut"];
+                    outcome.makespanBefore = pass.value("makespan_before", outcome.makespan);
+                    outcome.flowtimeBefore = pass.value("flowtime_before", outcome.flowtime);
+                    outcome.shortcutSeconds = pass.value("seconds", 0.0);
+                    outcome.shortcuts = pass.value("accepted", std::size_t{0});
+                }
             }
             if (outcome.exitCode == 4 || outcome.exitCode == 1)
                 outcome.message = lastLine(err);
@@ -388,7 +407,8 @@ namespace
         for (const Outcome &outcome : outcomes)
             groups[outcome.group].push_back(&outcome);
 
-        std::cout << "\nCL-CBS suite: planner " << settings.planner << ", batch "
+        std::cout << "\nCL-CBS suite: planner " << settings.planner << (settings.shortcut ? " + shortcut" : "")
+                  << ", batch "
                   << (settings.batch == 0 ? std::string("off (all agents jointly)") : std::to_string(settings.batch))
                   << ", time limit " << settings.timeLimit << " s (" << settings.clock << " clock), " << outcomes.size()
                   << " instances\n"
@@ -438,6 +458,36 @@ namespace
             validated += outcome.validated ? 1 : 0;
             ++all;
         }
+        if (settings.shortcut)
+        {
+            // Over the validated plans: the search's plan against the shortened one.
+            std::vector<double> makespanBefore, makespanAfter, flowtimeBefore, flowtimeAfter, seconds;
+            std::size_t shortcuts = 0;
+            for (const Outcome &outcome : outcomes)
+                if (outcome.validated)
+                {
+                    makespanBefore.push_back(outcome.makespanBefore);
+                    makespanAfter.push_back(outcome.makespan);
+                    flowtimeBefore.push_back(outcome.flowtimeBefore);
+                    flowtimeAfter.push_back(outcome.flowtime);
+                    seconds.push_back(outcome.shortcutSeconds);
+                    shortcuts += outcome.shortcuts;
+                }
+            auto mean = [](const std::vector<double> &values)
+            {
+                return values.empty() ? std::nan("")
+                                      : std::accumulate(values.begin(), values.end(), 0.0) /
+                                            static_cast<double>(values.size());
+            };
+            const double maxSeconds = seconds.empty() ? std::nan("") : *std::max_element(seconds.begin(), seconds.end());
+            std::cout << "shortcut over " << makespanAfter.size() << " validated plans (" << shortcuts
+                      << " shortcuts): makespan mean " << fixed(mean(makespanBefore), 2) << " -> "
+                      << fixed(mean(makespanAfter), 2) << ", median " << fixed(median(makespanBefore), 2) << " -> "
+                      << fixed(median(makespanAfter), 2) << "; flowtime mean " << fixed(mean(flowtimeBefore), 2)
+                      << " -> " << fixed(mean(flowtimeAfter), 2) << ", median " << fixed(median(flowtimeBefore), 2)
+                      << " -> " << fixed(median(flowtimeAfter), 2) << "; pass seconds median "
+                      << fixed(median(seconds), 3) << ", max " << fixed(maxSeconds, 3) << "\n";
+        }
         std::cout << "by kind:";
         for (const auto &[kind, counts] : byKind)
             std::cout << " " << kind << " " << counts.first << "/" << counts.second << " ("
@@ -465,7 +515,8 @@ namespace
         ompl_pushr::AtomicFileWriter writer(settings.csv);
         std::ostream &out = writer.stream();
         out << "instance,map,agents,kind,planner,batch,time_limit_s,status,validated,validator_failure,runtime_s,"
-               "search_wall_s,search_cpu_s,wall_s,makespan,flowtime,cost,peak_mb,exit_code,message\n";
+               "search_wall_s,search_cpu_s,wall_s,makespan,flowtime,cost,peak_mb,exit_code,shortcut,makespan_before_shortcut,"
+               "flowtime_before_shortcut,shortcut_s,shortcuts,message\n";
         out << std::setprecision(10);
         for (const Outcome &outcome : outcomes)
             out << csvField(outcome.path) << "," << outcome.group.map() << "," << outcome.group.agents << ","
@@ -474,7 +525,8 @@ namespace
                 << (outcome.validatorFailure ? 1 : 0) << "," << outcome.runtime << "," << outcome.wallRuntime << ","
                 << outcome.cpuRuntime << "," << outcome.wall << "," << outcome.makespan << "," << outcome.flowtime
                 << "," << outcome.cost << "," << outcome.peakMb << "," << outcome.exitCode << ","
-                << csvField(outcome.message) << "\n";
+                << (settings.shortcut ? 1 : 0) << "," << outcome.makespanBefore << "," << outcome.flowtimeBefore << ","
+                << outcome.shortcutSeconds << "," << outcome.shortcuts << "," << csvField(outcome.message) << "\n";
         writer.commit();
     }
 }  // namespace
@@ -502,6 +554,9 @@ int main(int argc, char **argv)
         "priority-after", po::value<std::string>(&settings.priorityAfter),
         "passed to pushr clcbs: constraint-tree expansions of a batch before a priority-based search takes over "
         "(0 = never; default: pushr's)")(
+        "shortcut", po::bool_switch(&settings.shortcut),
+        "passed to pushr clcbs: shorten every plan after the search (MultiRobotShortcutter); the summary then "
+        "compares makespan and flowtime before and after")(
         "clock", cli::choice(&settings.clock, {"wall", "cpu"}),
         "what the time limit and the runtimes count: wall-clock seconds, or each instance's CPU seconds "
         "(fair comparisons on a machine shared with other work)")(

@@ -18,3 +18,6 @@ ompl_pushr_add_test(priority_tree_search_test
     DEPENDS ompl_pushr::multirobot ompl_pushr::plan yaml-cpp)
 # The priority-based search is a private part of the multirobot library.
 target_include_directories(priority_tree_search_test PRIVATE ${PROJECT_SOURCE_DIR}/ompl_pushr/src/multirobot)
+ompl_pushr_add_test(shortcut_test
+    SOURCES shortcut_test.cpp
+    DEPENDS ompl_pushr::multirobot ompl_pushr::plan yaml-cpp)

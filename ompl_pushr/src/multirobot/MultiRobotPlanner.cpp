@@ -10,6 +10,7 @@
 
 #include "ompl_pushr/multirobot/MultiRobotGoal.h"
 #include "ompl_pushr/multirobot/MultiRobotSetup.h"
+#include "ompl_pushr/multirobot/MultiRobotShortcutter.h"
 #include "ompl_pushr/multirobot/MultiRobotStateSpace.h"
 #include "ompl_pushr/multirobot/MultiRobotValidityChecker.h"
 
@@ -56,6 +57,7 @@ namespace ompl_pushr
                              &MultiRobotPlanner::getSweepTolerance, "0.:0.005:0.5");
         declareParam<unsigned int>("low_level_node_limit", this, &MultiRobotPlanner::setLowLevelNodeLimit,
                                    &MultiRobotPlanner::getLowLevelNodeLimit, "1000:1000:100000000");
+        declareParam<bool>("shortcut", this, &MultiRobotPlanner::setShortcut, &MultiRobotPlanner::getShortcut, "0,1");
         for (std::size_t i = 0; i < maxSteering_.size(); ++i)
         {
             const std::string key = "robot" + std::to_string(i) + "_max_steering";
@@ -199,6 +201,8 @@ namespace ompl_pushr
         solution_ = plan(problem, parameters, ptc, reason);
         if (!solution_.solved())
             return unsolvedStatus(reason);
+        if (shortcut_)
+            solution_ = MultiRobotShortcutter(problem, parameters).shortcut(solution_, ptc);
 
         auto path = jointPath();
         if (derivedChecker_ && !passesInstalledChecker(*path))

@@ -248,8 +248,9 @@ namespace ompl_pushr
             s2->setXY(to.x, to.y);
             s2->setYaw(to.yaw);
             detail::ShotSegment segments[5];
+            // No pieces (the same pose: a stretch of waits) drops the waits.
             const int count = detail::collectSegments(model, from_, to_, segments);
-            if (count <= 0)
+            if (count < 0)
                 return 0;
             const Pose2 end =
                 detail::splitIntoSteps(segments, count, context_.settings().stepLength, from, curvePoses_, curveMotions_);

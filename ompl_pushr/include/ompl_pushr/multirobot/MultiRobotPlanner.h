@@ -41,6 +41,8 @@ namespace ompl_pushr
         rejects is not returned (ABORT, "checker rejected BOOLEAN" 1). Any other checker is refused:
         setup() throws, naming it. PlannerSpecs are honest: directed, no approximate solutions, and no
         proof of non-existence (the low level is a weighted, node-limited search).
+        With the "shortcut" parameter the plan is shortened by a MultiRobotShortcutter before it is reported
+        (makespan and flowtime never rise; the properties are the shortened plan's).
         Every tunable is a declared parameter, including "robot<i>_max_steering" per robot. */
     class MultiRobotPlanner : public ompl::base::Planner
     {
@@ -90,6 +92,10 @@ namespace ompl_pushr
         double getSweepTolerance() const { return parameters_.sweepTolerance; }
         void setLowLevelNodeLimit(unsigned int nodes) { parameters_.lowLevelNodeLimit = nodes; }
         unsigned int getLowLevelNodeLimit() const { return static_cast<unsigned int>(parameters_.lowLevelNodeLimit); }
+        /** \brief Whether solve() shortens the plan it found with a MultiRobotShortcutter (within the same
+            termination condition) before reporting it; off by default. */
+        void setShortcut(bool shortcut) { shortcut_ = shortcut; }
+        bool getShortcut() const { return shortcut_; }
 
     protected:
         /** \brief Runs the search of the concrete planner. */
@@ -98,6 +104,7 @@ namespace ompl_pushr
                                         InfeasibilityReason &reason) = 0;
 
         CLCBSParameters parameters_;
+        bool shortcut_{false};
         std::vector<double> maxSteering_;
         MultiRobotSolution solution_;
         /** The joint path of the last solution (its states back getPlannerData()'s vertices). */
