@@ -136,6 +136,35 @@ TEST_F(ClcbsCommand, StartNearlyTouchingAnObstacleIsSolvedNotInfeasible)
     }
 }
 
+// --shortcut: the shortened plan is what is validated, reported and written; no statistic gets worse.
+TEST_F(ClcbsCommand, ShortcutShortensThePlanItValidatesAndWrites)
+{
+    const std::string instance = kBenchmarkDir + "/map50by50/agents20/empty/map_50by50_obst0_agents20_ex0.yaml";
+    const CommandRun plain = run({instance, "--json", "--time-limit", "60"});
+    ASSERT_EQ(plain.exitCode, 0) << plain.err;
+    const CommandRun result = run({instance, "-o", file("solution.yaml"), "--json", "--time-limit", "60", "--shortcut"});
+    ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
+    const nlohmann::json json = result.json();
+    EXPECT_EQ(json["validated"], true);
+    ASSERT_TRUE(json.contains("shortcut")) << json.dump();
+    const nlohmann::json &pass = json["shortcut"];
+    // The search is deterministic: "before" is the plain run's plan.
+    EXPECT_NEAR(pass["makespan_before"].get<double>(), plain.json()["makespan"].get<double>(), 1e-6);
+    EXPECT_NEAR(pass["flowtime_before"].get<double>(), plain.json()["flowtime"].get<double>(), 1e-6);
+    EXPECT_LE(json["makespan"].get<double>(), pass["makespan_before"].get<double>() + 1e-9);
+    // Measured: 14 steps saved (flowtime 559.2 -> 529.5 in the original's units).
+    EXPECT_GE(pass["steps_saved"].get<int>(), 5);
+    EXPECT_NEAR(pass["flowtime_before"].get<double>() - json["flowtime"].get<double>(),
+                2.118 * pass["steps_saved"].get<int>(), 1e-6);
+    EXPECT_EQ(pass["reverted"], false);
+    const YAML::Node solution = YAML::LoadFile(file("solution.yaml"));
+    EXPECT_NEAR(solution["statistics"]["flowtime"].as<double>(), json["flowtime"].get<double>(), 1e-6);
+    expectScheduleMatchesInstance(solution, instance);
+    // Without --json the summary names the pass.
+    const CommandRun summary = run({instance, "--shortcut"});
+    EXPECT_NE(summary.out.find("shortcut: "), std::string::npos) << summary.out;
+}
+
 TEST_F(ClcbsCommand, HumanReadableSummaryWithoutJson)
 {
     const CommandRun result = run({kEmpty5});

@@ -141,7 +141,7 @@ TEST_F(MultiRobotOmplTest, EveryTunableIsADeclaredParameter)
     for (const char *name : {"heuristic_weight", "penalty_turning", "penalty_hard_turning", "penalty_reversing",
                              "penalty_direction_change", "constraint_steps", "footprint_inflation", "batch_size",
                              "check_between_steps", "analytic_expansion_factor", "low_level_node_limit",
-                             "memory_limit_mb", "robot0_max_steering", "robot1_max_steering"})
+                             "memory_limit_mb", "shortcut", "robot0_max_steering", "robot1_max_steering"})
         EXPECT_TRUE(planner.params().hasParam(name)) << name;
     EXPECT_TRUE(planner.params().setParam("batch_size", "3"));
     EXPECT_EQ(planner.getBatchSize(), 3u);
