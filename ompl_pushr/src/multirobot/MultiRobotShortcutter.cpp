@@ -205,37 +205,48 @@ namespace ompl_pushr
             boundingBox(path.sweeps, 0, path.parked, path.minX, path.minY, path.maxX, path.maxY);
         }
 
-        /** Tries shortcuts along one robot's path; false when the termination condition or the attempt
-            limit stopped it. */
+        /** Tries shortcuts along one robot's path: from each start step a the one that saves most (the
+            longest of those); false when the termination condition or the attempt limit stopped it. */
         bool shortenRobot(int robot, const ob::PlannerTerminationCondition &ptc, std::size_t &saved)
         {
             const double step = context_.settings().stepLength;
             for (int a = 0; a + 2 <= paths_[robot].arrival(); ++a)
-                for (int b = paths_[robot].arrival(); b >= a + 2; --b)
+            {
+                const RobotPath &path = paths_[robot];
+                int best = 0;
+                for (int b = path.arrival(); b >= a + 2; --b)
                 {
-                    const RobotPath &path = paths_[robot];
                     const int span = b - a;
                     // A curve of m steps is at most m step lengths long and at least as long as the chord.
                     const double chord = distanceXY(path.poses[a], path.poses[b]);
-                    if (std::ceil(chord / step - 1e-9) >= span)
+                    if (span - static_cast<int>(std::ceil(chord / step - 1e-9)) <= best)
                         continue;
                     if (ptc() || (maxAttempts_ > 0 && statistics_.attempts >= maxAttempts_))
-                        return false;
-                    ++statistics_.attempts;
-                    const int gain = tryShortcut(robot, a, b);
-                    if (gain > 0)
                     {
-                        saved += static_cast<std::size_t>(gain);
-                        ++statistics_.accepted;
-                        break;  // the next start step, on the new path
+                        accept(robot, best, saved);
+                        return false;
                     }
+                    ++statistics_.attempts;
+                    best = std::max(best, tryShortcut(robot, a, b, best));
                 }
+                accept(robot, best, saved);
+            }
             return true;
         }
 
-        /** Replaces steps a..b of \e robot's path by its steering curve if that is fewer steps and clear;
-            returns the steps saved (0: refused). */
-        int tryShortcut(int robot, int a, int b)
+        /** Makes best_ the robot's path if it saves \e gain > 0 steps. */
+        void accept(int robot, int gain, std::size_t &saved)
+        {
+            if (gain <= 0)
+                return;
+            paths_[robot] = std::move(best_);
+            saved += static_cast<std::size_t>(gain);
+            ++statistics_.accepted;
+        }
+
+        /** The path with steps a..b of \e robot's path replaced by its steering curve, in best_, if that
+            saves more than \e least steps and is clear; returns the steps saved (0: refused). */
+        int tryShortcut(int robot, int a, int b, int least)
         {
             const RobotPath &path = paths_[robot];
             const detail::RobotPlanningModel &model = context_.robot(robot);
@@ -256,7 +267,7 @@ namespace ompl_pushr
                 detail::splitIntoSteps(segments, count, context_.settings().stepLength, from, curvePoses_, curveMotions_);
             const int m = static_cast<int>(curveMotions_.size());
             const int span = b - a;
-            if (m >= span || distanceXY(end, to) > kPoseTolerance ||
+            if (span - m <= least || distanceXY(end, to) > kPoseTolerance ||
                 std::abs(angleDifference(end.yaw, to.yaw)) > kPoseTolerance)
                 return 0;
             // The static world: only the new steps are new.
@@ -269,7 +280,7 @@ namespace ompl_pushr
                 curveSweeps_.push_back(model.robotSweep(frame, curveMotions_[k]));
             }
             // The others, from step a on: the curve, w waits at pose b, then the rest of the path re-timed.
-            for (int waits = 0; m + waits < span; ++waits)
+            for (int waits = 0; span - m - waits > least; ++waits)
             {
                 candidate_.assign(path.sweeps.begin(), path.sweeps.begin() + a);
                 candidate_.insert(candidate_.end(), curveSweeps_.begin(), curveSweeps_.end());
@@ -291,7 +302,7 @@ namespace ompl_pushr
                 shorter.parked = path.parked;
                 boundingBox(shorter.sweeps, 0, shorter.parked, shorter.minX, shorter.minY, shorter.maxX,
                             shorter.maxY);
-                paths_[robot] = std::move(shorter);
+                best_ = std::move(shorter);
                 return span - m - waits;
             }
             return 0;
@@ -329,6 +340,7 @@ namespace ompl_pushr
         std::size_t maxAttempts_;
         ShortcutStatistics &statistics_;
         std::vector<RobotPath> paths_;
+        RobotPath best_;
         std::shared_ptr<ob::SE2StateSpace> se2_;
         ob::State *from_{nullptr};
         ob::State *to_{nullptr};
