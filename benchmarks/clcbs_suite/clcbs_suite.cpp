@@ -50,6 +50,7 @@ namespace
         std::string clock{"wall"};
         std::string priorityAfter;  // empty: pushr's default
         bool shortcut{false};       // pushr clcbs --shortcut
+        std::string shortcutCost;   // pushr clcbs --shortcut-cost (empty: pushr's default)
         std::string filter;
         std::string csv;
         double memoryLimitMb{4096.0};
@@ -214,6 +215,8 @@ namespace
                 arguments.insert(arguments.end(), {"--priority-after", settings_.priorityAfter});
             if (settings_.shortcut)
                 arguments.push_back("--shortcut");
+            if (settings_.shortcut && !settings_.shortcutCost.empty())
+                arguments.insert(arguments.end(), {"--shortcut-cost", settings_.shortcutCost});
             const std::string out = outputOf(index, "out").string();
             const std::string err = outputOf(index, "err").string();
             std::cout.flush();
@@ -407,7 +410,7 @@ namespace
         for (const Outcome &outcome : outcomes)
             groups[outcome.group].push_back(&outcome);
 
-        std::cout << "\nCL-CBS suite: planner " << settings.planner << (settings.shortcut ? " + shortcut" : "")
+        std::cout << "\nCL-CBS suite: planner " << settings.planner << (settings.shortcut ? " + shortcut" + (settings.shortcutCost.empty() ? std::string() : " (cost " + settings.shortcutCost + ")") : std::string())
                   << ", batch "
                   << (settings.batch == 0 ? std::string("off (all agents jointly)") : std::to_string(settings.batch))
                   << ", time limit " << settings.timeLimit << " s (" << settings.clock << " clock), " << outcomes.size()
@@ -557,6 +560,9 @@ int main(int argc, char **argv)
         "shortcut", po::bool_switch(&settings.shortcut),
         "passed to pushr clcbs: shorten every plan after the search (MultiRobotShortcutter); the summary then "
         "compares makespan and flowtime before and after")(
+        "shortcut-cost", cli::choice(&settings.shortcutCost, {"keep", "any"}),
+        "passed to pushr clcbs with --shortcut: keep every car's search cost from rising (keep, pushr's default) or "
+        "not (any)")(
         "clock", cli::choice(&settings.clock, {"wall", "cpu"}),
         "what the time limit and the runtimes count: wall-clock seconds, or each instance's CPU seconds "
         "(fair comparisons on a machine shared with other work)")(

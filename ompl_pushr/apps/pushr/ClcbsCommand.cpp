@@ -100,7 +100,7 @@ namespace ompl_pushr::cli
         CommandLine line(
             "clcbs",
             "usage: pushr clcbs INSTANCE.yaml -o SOLUTION.yaml [--time-limit S] [--batch K] [--planner NAME] "
-            "[--priority-after N] [--format auto|clcbs|csdo] [--clock wall|cpu] [--shortcut] [--json]\n\n"
+            "[--priority-after N] [--format auto|clcbs|csdo] [--clock wall|cpu] [--shortcut] [--shortcut-cost keep|any] [--json]\n\n"
             "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format, or CSDO's: obstacles [x, y, r], yaw "
             "counter-clockwise) with the original's car, checks the plan with the independent plan validator and "
             "writes it in the original's output schema, yaw in the instance's convention (makespan and flowtime in "
@@ -131,7 +131,11 @@ namespace ompl_pushr::cli
         line.choice("clock", &clock, {"wall", "cpu"},
                     "what the time limit counts: wall-clock seconds, or this process's CPU seconds (for "
                     "comparisons on a shared machine)");
+        std::string shortcutCost = "keep";
         line.flag("shortcut", "shorten the plan after the search (clcbs and pp plans; see MultiRobotShortcutter.h)");
+        line.choice("shortcut-cost", &shortcutCost, {"keep", "any"},
+                    "with --shortcut: keep every car's search cost (penalties on turning, reversing, gear changes) "
+                    "from rising, or let it rise for time (any)");
         line.flag("json", "print one JSON object instead of the summary");
         line.input("instance", "instance file");
 
@@ -189,6 +193,7 @@ namespace ompl_pushr::cli
                 if (shortcut)
                 {
                     MultiRobotShortcutter shortcutter(instance.problem, parameters);
+                    shortcutter.setKeepCost(shortcutCost == "keep");
                     solution = shortcutter.shortcut(solution, ptc);
                     shortcutStatistics = shortcutter.getStatistics();
                 }

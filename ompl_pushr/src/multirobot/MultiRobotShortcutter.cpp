@@ -40,6 +40,7 @@ namespace ompl_pushr
             std::vector<ArcMotion> motions;
             std::vector<SweptFootprint> sweeps;
             SweptFootprint parked;
+            double cost{0.0};  ///< the low level's cost of the motions
             /** Bounding box of every sweep and of the parked footprint. */
             double minX{0.0}, minY{0.0}, maxX{0.0}, maxY{0.0};
 
@@ -71,10 +72,11 @@ namespace ompl_pushr
     {
     public:
         Pass(const MultiRobotProblem &problem, const CLCBSParameters &parameters, std::size_t maxAttempts,
-             ShortcutStatistics &statistics)
+             bool keepCost, ShortcutStatistics &statistics)
           : context_(problem, parameters, "MultiRobotShortcutter")
           , parameters_(parameters)
           , maxAttempts_(maxAttempts)
+          , keepCost_(keepCost)
           , statistics_(statistics)
           , se2_(std::make_shared<ob::SE2StateSpace>())
         {
@@ -130,6 +132,7 @@ namespace ompl_pushr
                     path.motions.push_back(*arc);
                 }
                 rebuildSweeps(static_cast<int>(i), path, 0);
+                path.cost = detail::motionsCost(parameters_, step, path.motions);
                 paths_.push_back(std::move(path));
             }
             return "";
@@ -190,7 +193,7 @@ namespace ompl_pushr
         {
             double total = 0.0;
             for (const RobotPath &path : paths_)
-                total += detail::motionsCost(parameters_, context_.settings().stepLength, path.motions);
+                total += path.cost;
             return total;
         }
 
@@ -270,6 +273,19 @@ namespace ompl_pushr
             if (span - m <= least || distanceXY(end, to) > kPoseTolerance ||
                 std::abs(angleDifference(end.yaw, to.yaw)) > kPoseTolerance)
                 return 0;
+            // The robot's search cost (penalties of turns, reversing and gear changes; a wait costs a step
+            // length) must not rise, if asked; waits only add to it.
+            const double stepLength = context_.settings().stepLength;
+            double cost = 0.0;
+            if (keepCost_)
+            {
+                candidateMotions_.assign(path.motions.begin(), path.motions.begin() + a);
+                candidateMotions_.insert(candidateMotions_.end(), curveMotions_.begin(), curveMotions_.end());
+                candidateMotions_.insert(candidateMotions_.end(), path.motions.begin() + b, path.motions.end());
+                cost = detail::motionsCost(parameters_, stepLength, candidateMotions_);
+                if (cost > path.cost + 1e-9)
+                    return 0;
+            }
             // The static world: only the new steps are new.
             curveSweeps_.clear();
             for (int k = 0; k < m; ++k)
@@ -282,6 +298,8 @@ namespace ompl_pushr
             // The others, from step a on: the curve, w waits at pose b, then the rest of the path re-timed.
             for (int waits = 0; span - m - waits > least; ++waits)
             {
+                if (keepCost_ && cost + waits * stepLength > path.cost + 1e-9)
+                    return 0;
                 candidate_.assign(path.sweeps.begin(), path.sweeps.begin() + a);
                 candidate_.insert(candidate_.end(), curveSweeps_.begin(), curveSweeps_.end());
                 const SweptFootprint wait = model.robotSweep(to, {});
@@ -300,6 +318,7 @@ namespace ompl_pushr
                 shorter.motions.insert(shorter.motions.end(), path.motions.begin() + b, path.motions.end());
                 shorter.sweeps = candidate_;
                 shorter.parked = path.parked;
+                shorter.cost = detail::motionsCost(parameters_, stepLength, shorter.motions);
                 boundingBox(shorter.sweeps, 0, shorter.parked, shorter.minX, shorter.minY, shorter.maxX,
                             shorter.maxY);
                 best_ = std::move(shorter);
@@ -338,6 +357,7 @@ namespace ompl_pushr
         detail::PlanningContext context_;
         CLCBSParameters parameters_;
         std::size_t maxAttempts_;
+        bool keepCost_;
         ShortcutStatistics &statistics_;
         std::vector<RobotPath> paths_;
         RobotPath best_;
@@ -348,6 +368,7 @@ namespace ompl_pushr
         std::vector<ArcMotion> curveMotions_;
         std::vector<SweptFootprint> curveSweeps_;
         std::vector<SweptFootprint> candidate_;
+        std::vector<ArcMotion> candidateMotions_;
     };
 
     MultiRobotShortcutter::MultiRobotShortcutter(MultiRobotProblem problem, CLCBSParameters parameters)
@@ -383,7 +404,7 @@ namespace ompl_pushr
             statistics_.skipped = "the solution is not solved";
             return finish(solution);
         }
-        Pass pass(problem_, parameters_, maxAttempts_, statistics_);
+        Pass pass(problem_, parameters_, maxAttempts_, keepCost_, statistics_);
         statistics_.skipped = pass.read(solution.trajectories);
         if (!statistics_.skipped.empty())
         {

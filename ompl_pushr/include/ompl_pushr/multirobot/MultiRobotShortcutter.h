@@ -46,7 +46,9 @@ namespace ompl_pushr
         exact swept checks with its margins (CLCBSParameters::footprintInflation plus 0.5 mm a robot,
         0.2 mm to obstacles), whatever CLCBSParameters::checkBetweenSteps says. Other robots are never
         changed by a robot's shortcut, so no robot arrives later and makespan and flowtime never rise;
-        every accepted shortcut lowers the flowtime by at least one step.
+        every accepted shortcut lowers the flowtime by at least one step. By default (setKeepCost()) a shortcut
+        must not raise the robot's search cost either (the curve's reverse pieces and gear changes pay
+        CLCBSParameters' penalties), so the plan gets no worse in any statistic it reports.
 
         The shortened plan is finally re-checked with validatePlan() (the independent continuous plan
         validator); should it fail, the input is returned unchanged (ShortcutStatistics::reverted).
@@ -80,6 +82,11 @@ namespace ompl_pushr
         void setMaxPasses(unsigned passes) { maxPasses_ = passes; }
         unsigned getMaxPasses() const { return maxPasses_; }
 
+        /** \brief Whether a shortcut must also keep each robot's search cost (CLCBSParameters' penalties on
+            turning, reversing and gear changes; a wait costs a step length) from rising. */
+        void setKeepCost(bool keep) { keepCost_ = keep; }
+        bool getKeepCost() const { return keepCost_; }
+
         /** \brief What the last call did. */
         const ShortcutStatistics &getStatistics() const { return statistics_; }
 
@@ -92,6 +99,7 @@ namespace ompl_pushr
         CLCBSParameters parameters_;
         std::size_t maxAttempts_{200000};
         unsigned maxPasses_{3};
+        bool keepCost_{true};
         ShortcutStatistics statistics_;
     };
 }  // namespace ompl_pushr
