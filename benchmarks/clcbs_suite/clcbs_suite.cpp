@@ -410,7 +410,11 @@ namespace
         for (const Outcome &outcome : outcomes)
             groups[outcome.group].push_back(&outcome);
 
-        std::cout << "\nCL-CBS suite: planner " << settings.planner << (settings.shortcut ? " + shortcut" + (settings.shortcutCost.empty() ? std::string() : " (cost " + settings.shortcutCost + ")") : std::string())
+        std::cout << "\nCL-CBS suite: planner " << settings.planner
+                  << (settings.shortcut
+                          ? " + shortcut" + (settings.shortcutCost.empty() ? std::string()
+                                                                           : " (cost " + settings.shortcutCost + ")")
+                          : std::string())
                   << ", batch "
                   << (settings.batch == 0 ? std::string("off (all agents jointly)") : std::to_string(settings.batch))
                   << ", time limit " << settings.timeLimit << " s (" << settings.clock << " clock), " << outcomes.size()
@@ -478,11 +482,12 @@ namespace
                 }
             auto mean = [](const std::vector<double> &values)
             {
-                return values.empty() ? std::nan("")
-                                      : std::accumulate(values.begin(), values.end(), 0.0) /
-                                            static_cast<double>(values.size());
+                return values.empty()
+                           ? std::nan("")
+                           : std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
             };
-            const double maxSeconds = seconds.empty() ? std::nan("") : *std::max_element(seconds.begin(), seconds.end());
+            const double maxSeconds =
+                seconds.empty() ? std::nan("") : *std::max_element(seconds.begin(), seconds.end());
             std::cout << "shortcut over " << makespanAfter.size() << " validated plans (" << shortcuts
                       << " shortcuts): makespan mean " << fixed(mean(makespanBefore), 2) << " -> "
                       << fixed(mean(makespanAfter), 2) << ", median " << fixed(median(makespanBefore), 2) << " -> "
@@ -518,7 +523,8 @@ namespace
         ompl_pushr::AtomicFileWriter writer(settings.csv);
         std::ostream &out = writer.stream();
         out << "instance,map,agents,kind,planner,batch,time_limit_s,status,validated,validator_failure,runtime_s,"
-               "search_wall_s,search_cpu_s,wall_s,makespan,flowtime,cost,peak_mb,exit_code,shortcut,makespan_before_shortcut,"
+               "search_wall_s,search_cpu_s,wall_s,makespan,flowtime,cost,peak_mb,exit_code,shortcut,makespan_before_"
+               "shortcut,"
                "flowtime_before_shortcut,shortcut_s,shortcuts,message\n";
         out << std::setprecision(10);
         for (const Outcome &outcome : outcomes)
@@ -562,10 +568,9 @@ int main(int argc, char **argv)
         "compares makespan and flowtime before and after")(
         "shortcut-cost", cli::choice(&settings.shortcutCost, {"keep", "any"}),
         "passed to pushr clcbs with --shortcut: keep every car's search cost from rising (keep, pushr's default) or "
-        "not (any)")(
-        "clock", cli::choice(&settings.clock, {"wall", "cpu"}),
-        "what the time limit and the runtimes count: wall-clock seconds, or each instance's CPU seconds "
-        "(fair comparisons on a machine shared with other work)")(
+        "not (any)")("clock", cli::choice(&settings.clock, {"wall", "cpu"}),
+                     "what the time limit and the runtimes count: wall-clock seconds, or each instance's CPU seconds "
+                     "(fair comparisons on a machine shared with other work)")(
         "filter", po::value<std::string>(&settings.filter),
         "regular expression searched in the path relative to FOLDER, e.g. '_ex[0-2]\\.yaml$'")(
         "csv", po::value<std::string>(&settings.csv), "write one row per instance to this CSV file")(

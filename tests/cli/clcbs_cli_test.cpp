@@ -142,7 +142,8 @@ TEST_F(ClcbsCommand, ShortcutShortensThePlanItValidatesAndWrites)
     const std::string instance = kBenchmarkDir + "/map50by50/agents20/empty/map_50by50_obst0_agents20_ex0.yaml";
     const CommandRun plain = run({instance, "--json", "--time-limit", "60"});
     ASSERT_EQ(plain.exitCode, 0) << plain.err;
-    const CommandRun result = run({instance, "-o", file("solution.yaml"), "--json", "--time-limit", "60", "--shortcut"});
+    const CommandRun result =
+        run({instance, "-o", file("solution.yaml"), "--json", "--time-limit", "60", "--shortcut"});
     ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
     const nlohmann::json json = result.json();
     EXPECT_EQ(json["validated"], true);
@@ -152,11 +153,12 @@ TEST_F(ClcbsCommand, ShortcutShortensThePlanItValidatesAndWrites)
     EXPECT_NEAR(pass["makespan_before"].get<double>(), plain.json()["makespan"].get<double>(), 1e-6);
     EXPECT_NEAR(pass["flowtime_before"].get<double>(), plain.json()["flowtime"].get<double>(), 1e-6);
     EXPECT_LE(json["makespan"].get<double>(), pass["makespan_before"].get<double>() + 1e-9);
-    // Measured: 14 steps saved (flowtime 559.2 -> 529.5 in the original's units).
+    // Measured: 10 steps saved (flowtime 559.2 -> 538.0 in the original's units), the cost not raised.
     EXPECT_GE(pass["steps_saved"].get<int>(), 5);
     EXPECT_NEAR(pass["flowtime_before"].get<double>() - json["flowtime"].get<double>(),
                 2.118 * pass["steps_saved"].get<int>(), 1e-6);
     EXPECT_EQ(pass["reverted"], false);
+    EXPECT_LE(json["cost"].get<double>(), plain.json()["cost"].get<double>() + 1e-6);
     const YAML::Node solution = YAML::LoadFile(file("solution.yaml"));
     EXPECT_NEAR(solution["statistics"]["flowtime"].as<double>(), json["flowtime"].get<double>(), 1e-6);
     expectScheduleMatchesInstance(solution, instance);

@@ -182,8 +182,8 @@ TEST(MultiRobotShortcutter, AShortcutThroughAParkedCarIsRefused)
     EXPECT_LE(output.flowtime, input.flowtime);
     EXPECT_EQ(output.flowtime, input.flowtime - static_cast<double>(shortcutter.getStatistics().stepsSaved));
     const Trajectory &kept = output.trajectories[0];
-    EXPECT_TRUE(std::any_of(kept.begin(), kept.end(), [&](const TrajectoryPoint &point)
-                            { return distanceXY(point.pose, top) < 1e-9; }))
+    EXPECT_TRUE(std::any_of(kept.begin(), kept.end(),
+                            [&](const TrajectoryPoint &point) { return distanceXY(point.pose, top) < 1e-9; }))
         << "the top of the detour is gone";
     // Where car 0's axle could bring its body (2 m ahead, 1 m behind) over car 1's x extent, it stays high.
     for (const TrajectoryPoint &point : kept)
@@ -223,14 +223,15 @@ TEST(MultiRobotShortcutter, RemovesAWaitOnlyWhenTheOtherCarIsGone)
             EXPECT_LE(arrival, 9u);
         }
         else
-            EXPECT_EQ(arrival, 6u);  // 6 straight steps, no wait
+            EXPECT_EQ(arrival, 6u);                          // 6 straight steps, no wait
         EXPECT_EQ(arrivalStep(output.trajectories[1]), 7u);  // never later, and never touched
     }
 }
 
 TEST(MultiRobotShortcutter, ClcbsPlansGetNoWorseStayValidAndAreReproducible)
 {
-    const MultiRobotProblem problem = test::clcbsBenchmark("map50by50/agents20/empty/map_50by50_obst0_agents20_ex0.yaml");
+    const MultiRobotProblem problem =
+        test::clcbsBenchmark("map50by50/agents20/empty/map_50by50_obst0_agents20_ex0.yaml");
     CLCBSParameters parameters = CLCBSParameters::originalBenchmark();
     const MultiRobotSolution input = CLCBSSearch(problem, parameters).solve(60.0);
     ASSERT_TRUE(input.solved()) << input.message;
@@ -243,13 +244,22 @@ TEST(MultiRobotShortcutter, ClcbsPlansGetNoWorseStayValidAndAreReproducible)
     EXPECT_TRUE(report.valid) << test::describe(report);
     EXPECT_FALSE(statistics.reverted);
     EXPECT_TRUE(statistics.skipped.empty()) << statistics.skipped;
-    // Measured: 14 steps saved by 11 shortcuts (flowtime 264 -> 250 s, makespan 17 -> 16 s).
+    // Measured: 10 steps saved by 7 shortcuts (flowtime 264 -> 254 s), the search cost not raised.
     EXPECT_GE(statistics.accepted, 5u);
+    EXPECT_LE(output.cost, input.cost + 1e-6);
     EXPECT_LE(output.flowtime, input.flowtime - 5.0);
     EXPECT_LE(output.makespan, input.makespan);
     EXPECT_DOUBLE_EQ(input.flowtime - output.flowtime, static_cast<double>(statistics.stepsSaved));
     for (std::size_t i = 0; i < problem.robotCount(); ++i)
         EXPECT_LE(arrivalStep(output.trajectories[i]), arrivalStep(input.trajectories[i])) << "robot " << i;
+
+    // Letting the cost rise buys more time here (measured: 14 steps, flowtime 250 s, makespan 17 -> 16 s).
+    MultiRobotShortcutter anyCost(problem, parameters);
+    anyCost.setKeepCost(false);
+    const MultiRobotSolution faster = anyCost.shortcut(input, 60.0);
+    EXPECT_TRUE(validatePlan(problem, faster.trajectories).valid);
+    EXPECT_LT(faster.flowtime, output.flowtime);
+    EXPECT_LE(faster.makespan, input.makespan);
 
     MultiRobotShortcutter again(problem, parameters);
     const MultiRobotSolution repeat = again.shortcut(input, 60.0);
@@ -300,7 +310,8 @@ TEST(MultiRobotShortcutter, StopsAtTheAttemptLimitAndSkipsPlansOffTheGrid)
 
 TEST(MultiRobotShortcutter, TheOmplPlannersShortcutParameter)
 {
-    const MultiRobotProblem problem = test::clcbsBenchmark("map50by50/agents10/empty/map_50by50_obst0_agents10_ex0.yaml");
+    const MultiRobotProblem problem =
+        test::clcbsBenchmark("map50by50/agents10/empty/map_50by50_obst0_agents10_ex0.yaml");
     double flowtime[2];
     for (const bool shortcut : {false, true})
     {

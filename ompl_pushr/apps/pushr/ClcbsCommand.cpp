@@ -100,7 +100,8 @@ namespace ompl_pushr::cli
         CommandLine line(
             "clcbs",
             "usage: pushr clcbs INSTANCE.yaml -o SOLUTION.yaml [--time-limit S] [--batch K] [--planner NAME] "
-            "[--priority-after N] [--format auto|clcbs|csdo] [--clock wall|cpu] [--shortcut] [--shortcut-cost keep|any] [--json]\n\n"
+            "[--priority-after N] [--format auto|clcbs|csdo] [--clock wall|cpu] [--shortcut] [--shortcut-cost "
+            "keep|any] [--json]\n\n"
             "Plans a CL-CBS benchmark instance (APRIL-ZJU/CL-CBS format, or CSDO's: obstacles [x, y, r], yaw "
             "counter-clockwise) with the original's car, checks the plan with the independent plan validator and "
             "writes it in the original's output schema, yaw in the instance's convention (makespan and flowtime in "
@@ -263,7 +264,9 @@ namespace ompl_pushr::cli
                                   << " -> " << statistics.makespan << ", flowtime "
                                   << shortcutStatistics.flowtimeBefore * instance.problem.speed << " -> "
                                   << statistics.flowtime
-                                  << (shortcutStatistics.skipped.empty() ? "" : " (skipped: " + shortcutStatistics.skipped + ")")
+                                  << (shortcutStatistics.skipped.empty()
+                                          ? ""
+                                          : " (skipped: " + shortcutStatistics.skipped + ")")
                                   << "\n";
                     if (solution.solved())
                         std::cout << "makespan " << statistics.makespan << ", flowtime " << statistics.flowtime

@@ -73,12 +73,12 @@ namespace ompl_pushr
     public:
         Pass(const MultiRobotProblem &problem, const CLCBSParameters &parameters, std::size_t maxAttempts,
              bool keepCost, ShortcutStatistics &statistics)
-          : context_(problem, parameters, "MultiRobotShortcutter")
-          , parameters_(parameters)
-          , maxAttempts_(maxAttempts)
-          , keepCost_(keepCost)
-          , statistics_(statistics)
-          , se2_(std::make_shared<ob::SE2StateSpace>())
+            : context_(problem, parameters, "MultiRobotShortcutter"),
+              parameters_(parameters),
+              maxAttempts_(maxAttempts),
+              keepCost_(keepCost),
+              statistics_(statistics),
+              se2_(std::make_shared<ob::SE2StateSpace>())
         {
             from_ = se2_->allocState();
             to_ = se2_->allocState();
@@ -125,13 +125,15 @@ namespace ompl_pushr
                         path.motions.push_back({});
                         continue;
                     }
-                    const std::optional<ArcMotion> arc = reconstructArc(
-                        path.poses[k], path.poses[k + 1], trajectory[k].direction != Direction::Reverse, kPoseTolerance);
+                    const std::optional<ArcMotion> arc =
+                        reconstructArc(path.poses[k], path.poses[k + 1], trajectory[k].direction != Direction::Reverse,
+                                       kPoseTolerance);
                     if (!arc || std::abs(arc->length) > step * (1.0 + kGridTolerance))
-                        return robot + ": step " + std::to_string(k) + " is not one car motion of at most a step length";
+                        return robot + ": step " + std::to_string(k) +
+                               " is not one car motion of at most a step length";
                     path.motions.push_back(*arc);
                 }
-                rebuildSweeps(static_cast<int>(i), path, 0);
+                buildSweeps(static_cast<int>(i), path);
                 path.cost = detail::motionsCost(parameters_, step, path.motions);
                 paths_.push_back(std::move(path));
             }
@@ -198,11 +200,12 @@ namespace ompl_pushr
         }
 
     private:
-        void rebuildSweeps(int robot, RobotPath &path, std::size_t from) const
+        /** The sweeps, parked footprint and bounding box of a path read from a trajectory. */
+        void buildSweeps(int robot, RobotPath &path) const
         {
             const detail::RobotPlanningModel &model = context_.robot(robot);
             path.sweeps.resize(path.motions.size());
-            for (std::size_t k = from; k < path.motions.size(); ++k)
+            for (std::size_t k = 0; k < path.motions.size(); ++k)
                 path.sweeps[k] = model.robotSweep(path.poses[k], path.motions[k]);
             path.parked = model.robotSweep(path.poses.back(), {});
             boundingBox(path.sweeps, 0, path.parked, path.minX, path.minY, path.maxX, path.maxY);
@@ -266,8 +269,8 @@ namespace ompl_pushr
             const int count = detail::collectSegments(model, from_, to_, segments);
             if (count < 0)
                 return 0;
-            const Pose2 end =
-                detail::splitIntoSteps(segments, count, context_.settings().stepLength, from, curvePoses_, curveMotions_);
+            const Pose2 end = detail::splitIntoSteps(segments, count, context_.settings().stepLength, from, curvePoses_,
+                                                     curveMotions_);
             const int m = static_cast<int>(curveMotions_.size());
             const int span = b - a;
             if (span - m <= least || distanceXY(end, to) > kPoseTolerance ||
@@ -319,8 +322,7 @@ namespace ompl_pushr
                 shorter.sweeps = candidate_;
                 shorter.parked = path.parked;
                 shorter.cost = detail::motionsCost(parameters_, stepLength, shorter.motions);
-                boundingBox(shorter.sweeps, 0, shorter.parked, shorter.minX, shorter.minY, shorter.maxX,
-                            shorter.maxY);
+                boundingBox(shorter.sweeps, 0, shorter.parked, shorter.minX, shorter.minY, shorter.maxX, shorter.maxY);
                 best_ = std::move(shorter);
                 return span - m - waits;
             }
@@ -372,7 +374,7 @@ namespace ompl_pushr
     };
 
     MultiRobotShortcutter::MultiRobotShortcutter(MultiRobotProblem problem, CLCBSParameters parameters)
-      : problem_(std::move(problem)), parameters_(parameters)
+        : problem_(std::move(problem)), parameters_(parameters)
     {
         // Fails early on a malformed problem or bad parameters, as the searches do.
         detail::PlanningContext(problem_, parameters_, "MultiRobotShortcutter");
@@ -443,19 +445,21 @@ namespace ompl_pushr
         if (!report.valid)
         {
             statistics_.reverted = true;
-            OMPL_WARN("MultiRobotShortcutter: the plan validator rejects the shortened plan (%zu violations%s%s); "
-                      "returning the plan unchanged",
-                      report.violationCount, report.violations.empty() ? "" : ", first: ",
-                      report.violations.empty() ? "" : report.violations.front().c_str());
+            OMPL_WARN(
+                "MultiRobotShortcutter: the plan validator rejects the shortened plan (%zu violations%s%s); "
+                "returning the plan unchanged",
+                report.violationCount, report.violations.empty() ? "" : ", first: ",
+                report.violations.empty() ? "" : report.violations.front().c_str());
             MultiRobotSolution unchanged = solution;
             unchanged.makespan = statistics_.makespanBefore;
             unchanged.flowtime = statistics_.flowtimeBefore;
             return finish(unchanged);
         }
-        OMPL_INFORM("MultiRobotShortcutter: %zu shortcuts in %zu attempts: makespan %.2f -> %.2f s, flowtime %.2f -> "
-                    "%.2f s",
-                    statistics_.accepted, statistics_.attempts, statistics_.makespanBefore, shorter.makespan,
-                    statistics_.flowtimeBefore, shorter.flowtime);
+        OMPL_INFORM(
+            "MultiRobotShortcutter: %zu shortcuts in %zu attempts: makespan %.2f -> %.2f s, flowtime %.2f -> "
+            "%.2f s",
+            statistics_.accepted, statistics_.attempts, statistics_.makespanBefore, shorter.makespan,
+            statistics_.flowtimeBefore, shorter.flowtime);
         return finish(shorter);
     }
 }  // namespace ompl_pushr

@@ -36,8 +36,8 @@ namespace ompl_pushr::detail
         {
             const auto *a = from->as<ob::SE2StateSpace::StateType>();
             const auto *b = to->as<ob::SE2StateSpace::StateType>();
-            const DubinsCurve curve = shortestDubinsCurve({a->getX(), a->getY(), a->getYaw()},
-                                                          {b->getX(), b->getY(), b->getYaw()}, radius);
+            const DubinsCurve curve =
+                shortestDubinsCurve({a->getX(), a->getY(), a->getYaw()}, {b->getX(), b->getY(), b->getYaw()}, radius);
             if (!std::isfinite(curve.length()))
                 return -1;
             for (const CurveSegment &segment : curve.segments(radius))
