@@ -216,6 +216,7 @@ namespace ompl_pushr
         bool shortenRobot(int robot, const ob::PlannerTerminationCondition &ptc, std::size_t &saved)
         {
             const double step = context_.settings().stepLength;
+            memo_.clear();
             for (int a = 0; a + 2 <= paths_[robot].arrival(); ++a)
             {
                 const RobotPath &path = paths_[robot];
@@ -246,6 +247,7 @@ namespace ompl_pushr
             if (gain <= 0)
                 return;
             paths_[robot] = std::move(best_);
+            memo_.clear();
             saved += static_cast<std::size_t>(gain);
             ++statistics_.accepted;
         }
@@ -303,12 +305,10 @@ namespace ompl_pushr
             {
                 if (keepCost_ && cost + waits * stepLength > path.cost + 1e-9)
                     return 0;
-                candidate_.assign(path.sweeps.begin(), path.sweeps.begin() + a);
-                candidate_.insert(candidate_.end(), curveSweeps_.begin(), curveSweeps_.end());
-                const SweptFootprint wait = model.robotSweep(to, {});
-                candidate_.insert(candidate_.end(), static_cast<std::size_t>(waits), wait);
-                candidate_.insert(candidate_.end(), path.sweeps.begin() + b, path.sweeps.end());
-                if (!clearOfOthers(robot, a))
+                newSweeps_.assign(curveSweeps_.begin(), curveSweeps_.end());
+                newSweeps_.insert(newSweeps_.end(), static_cast<std::size_t>(waits), model.robotSweep(to, {}));
+                const int gain = span - m - waits;
+                if (!clearOfOthers(robot, a, b, gain))
                     continue;
                 RobotPath shorter;
                 shorter.poses.assign(path.poses.begin(), path.poses.begin() + a);
@@ -319,41 +319,95 @@ namespace ompl_pushr
                 shorter.motions.insert(shorter.motions.end(), curveMotions_.begin(), curveMotions_.end());
                 shorter.motions.insert(shorter.motions.end(), static_cast<std::size_t>(waits), ArcMotion{});
                 shorter.motions.insert(shorter.motions.end(), path.motions.begin() + b, path.motions.end());
-                shorter.sweeps = candidate_;
+                shorter.sweeps.assign(path.sweeps.begin(), path.sweeps.begin() + a);
+                shorter.sweeps.insert(shorter.sweeps.end(), newSweeps_.begin(), newSweeps_.end());
+                shorter.sweeps.insert(shorter.sweeps.end(), path.sweeps.begin() + b, path.sweeps.end());
                 shorter.parked = path.parked;
                 shorter.cost = detail::motionsCost(parameters_, stepLength, shorter.motions);
                 boundingBox(shorter.sweeps, 0, shorter.parked, shorter.minX, shorter.minY, shorter.maxX, shorter.maxY);
                 best_ = std::move(shorter);
-                return span - m - waits;
+                return gain;
             }
             return 0;
         }
 
-        /** Whether candidate_ (with the robot's parked footprint) clears every other robot from step \e from. */
-        bool clearOfOthers(int robot, int from) const
+        /** Whether the robot's path with steps a..b replaced by newSweeps_ (from step a on), its steps from b on
+            running \e gain steps earlier and then parked at its goal clears every other robot, in lock-step
+            (whoever has arrived waits at its goal). The re-timed steps do not depend on a and b, only on the
+            gain: they are memoised until the robot's path changes. */
+        bool clearOfOthers(int robot, int a, int b, int gain)
         {
             const RobotPath &path = paths_[robot];
-            const int arrival = static_cast<int>(candidate_.size());
-            auto sweepAt = [&](int step) -> const SweptFootprint &
-            { return step < arrival ? candidate_[step] : path.parked; };
-            double minX, minY, maxX, maxY;
-            boundingBox(candidate_, static_cast<std::size_t>(from), path.parked, minX, minY, maxX, maxY);
             const double resolution = context_.settings().sweepResolution;
-            for (int other = 0; other < static_cast<int>(paths_.size()); ++other)
+            double minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY;
+            for (const SweptFootprint &sweep : newSweeps_)
+            {
+                minX = std::min(minX, sweep.startX - sweep.reach);
+                maxX = std::max(maxX, sweep.startX + sweep.reach);
+                minY = std::min(minY, sweep.startY - sweep.reach);
+                maxY = std::max(maxY, sweep.startY + sweep.reach);
+            }
+            // Re-timed steps already known to collide refuse the candidate at once.
+            const std::size_t g = static_cast<std::size_t>(gain);
+            if (g < memo_.size() && !memo_[g].empty())
+                for (int k = b; k <= path.arrival(); ++k)
+                    if (memo_[g][static_cast<std::size_t>(k)] == 0)
+                        return false;
+            // The new steps in time order (a contact ends the check early), against the robots near them.
+            const int count = static_cast<int>(newSweeps_.size());
+            near_.clear();
+            for (int other = 0; count > 0 && other < static_cast<int>(paths_.size()); ++other)
+            {
+                const RobotPath &them = paths_[other];
+                if (other != robot && them.maxX >= minX && them.minX <= maxX && them.maxY >= minY && them.minY <= maxY)
+                    near_.push_back(other);
+            }
+            for (int k = 0; k < count; ++k)
+                for (const int other : near_)
+                    if (detail::sweptOverlap(newSweeps_[k], paths_[other].sweepAt(a + k), resolution))
+                        return false;
+            for (int k = b; k <= path.arrival(); ++k)
+                if (!shiftedClear(robot, k, gain))
+                    return false;
+            return true;
+        }
+
+        /** Whether the robot's step \e k (k = arrival: its parking from then on) run \e gain steps earlier
+            clears every other robot. */
+        bool shiftedClear(int robot, int k, int gain)
+        {
+            if (memo_.size() <= static_cast<std::size_t>(gain))
+                memo_.resize(static_cast<std::size_t>(gain) + 1);
+            std::vector<signed char> &known = memo_[static_cast<std::size_t>(gain)];
+            const RobotPath &path = paths_[robot];
+            if (known.empty())
+                known.assign(static_cast<std::size_t>(path.arrival()) + 1, -1);
+            signed char &entry = known[static_cast<std::size_t>(k)];
+            if (entry >= 0)
+                return entry == 1;
+            const double resolution = context_.settings().sweepResolution;
+            const int at = k - gain;
+            bool clear = true;
+            for (int other = 0; clear && other < static_cast<int>(paths_.size()); ++other)
             {
                 if (other == robot)
                     continue;
                 const RobotPath &them = paths_[other];
-                if (them.maxX < minX || them.minX > maxX || them.maxY < minY || them.minY > maxY)
+                if (k < path.arrival())
+                {
+                    clear = !detail::sweptOverlap(path.sweeps[k], them.sweepAt(at), resolution);
                     continue;
-                // Lock-step motions; whoever has arrived waits at its goal (steps up to the later arrival).
-                const int end = std::max(arrival, them.arrival());
-                for (int step = from; step < end; ++step)
-                    if (detail::sweptOverlap(sweepAt(step), them.sweepAt(step), resolution))
-                        return false;
-                // The last step's sweep ends at both parked poses; later both stand still.
+                }
+                // Parked from step `at` on; the last step's sweep ends at both parked poses.
+                const SweptFootprint &parked = path.parked;
+                if (them.maxX < parked.startX - parked.reach || them.minX > parked.startX + parked.reach ||
+                    them.maxY < parked.startY - parked.reach || them.minY > parked.startY + parked.reach)
+                    continue;
+                for (int step = at; clear && step < them.arrival(); ++step)
+                    clear = !detail::sweptOverlap(parked, them.sweeps[step], resolution);
             }
-            return true;
+            entry = clear ? 1 : 0;
+            return clear;
         }
 
         detail::PlanningContext context_;
@@ -369,8 +423,11 @@ namespace ompl_pushr
         std::vector<Pose2> curvePoses_;
         std::vector<ArcMotion> curveMotions_;
         std::vector<SweptFootprint> curveSweeps_;
-        std::vector<SweptFootprint> candidate_;
+        std::vector<SweptFootprint> newSweeps_;
+        std::vector<int> near_;
         std::vector<ArcMotion> candidateMotions_;
+        /** memo_[gain][k]: whether the robot's step k run gain steps earlier is clear (-1 unknown). */
+        std::vector<std::vector<signed char>> memo_;
     };
 
     MultiRobotShortcutter::MultiRobotShortcutter(MultiRobotProblem problem, CLCBSParameters parameters)
