@@ -64,8 +64,8 @@ namespace ompl_pushr
         MultiRobotShortcutter(MultiRobotProblem problem, CLCBSParameters parameters = {});
         ~MultiRobotShortcutter();
 
-        /** \brief The shortened \e solution: trajectories, makespan, flowtime and cost updated, the search
-            statistics and runtime kept. A solution that is not solved, or whose trajectories are not on
+        /** \brief The shortened \e solution: trajectories (every point in Phase::Wait, as the searches write
+            them), makespan, flowtime and cost updated, the search statistics and runtime kept. A solution that is not solved, or whose trajectories are not on
             the searches' grid (one point per step duration, each step one arc, straight or wait), is
             returned as it is (ShortcutStatistics::skipped says why). */
         MultiRobotSolution shortcut(const MultiRobotSolution &solution,
