@@ -44,11 +44,12 @@ namespace ompl_pushr
         kept only if the new steps clear the obstacles and bounds and the whole re-timed remainder,
         parking at the goal included, clears every other robot at every instant, under the low level's
         exact swept checks with its margins (CLCBSParameters::footprintInflation plus 0.5 mm a robot,
-        0.2 mm to obstacles), whatever CLCBSParameters::checkBetweenSteps says. Other robots are never
-        changed by a robot's shortcut, so no robot arrives later and makespan and flowtime never rise;
-        every accepted shortcut lowers the flowtime by at least one step. By default (setKeepCost()) a shortcut
-        must not raise the robot's search cost either (the curve's reverse pieces and gear changes pay
-        CLCBSParameters' penalties), so the plan gets no worse in any statistic it reports.
+        0.2 mm to obstacles), whatever CLCBSParameters::checkBetweenSteps says. From each start step the
+        candidate that saves most is kept (the longest of equals), before the next start step. Other robots
+        are never changed by a robot's shortcut, so no robot arrives later and makespan and flowtime never
+        rise; every accepted shortcut lowers the flowtime by at least one step. By default (setKeepCost())
+        a shortcut must not raise the robot's search cost either (the curve's reverse pieces and gear
+        changes pay CLCBSParameters' penalties), so the plan gets no worse in any statistic it reports.
 
         The shortened plan is finally re-checked with validatePlan() (the independent continuous plan
         validator); should it fail, the input is returned unchanged (ShortcutStatistics::reverted).
@@ -65,9 +66,9 @@ namespace ompl_pushr
         ~MultiRobotShortcutter();
 
         /** \brief The shortened \e solution: trajectories (every point in Phase::Wait, as the searches write
-            them), makespan, flowtime and cost updated, the search statistics and runtime kept. A solution that is not solved, or whose trajectories are not on
-            the searches' grid (one point per step duration, each step one arc, straight or wait), is
-            returned as it is (ShortcutStatistics::skipped says why). */
+            them), makespan, flowtime and cost updated, the search statistics and runtime kept. A solution that
+            is not solved, or whose trajectories are not on the searches' grid (one point per step duration, each
+            step one arc, straight or wait), is returned as it is (ShortcutStatistics::skipped says why). */
         MultiRobotSolution shortcut(const MultiRobotSolution &solution,
                                     const ompl::base::PlannerTerminationCondition &ptc);
 
