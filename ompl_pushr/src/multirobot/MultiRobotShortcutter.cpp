@@ -82,6 +82,12 @@ namespace ompl_pushr
         {
             from_ = se2_->allocState();
             to_ = se2_->allocState();
+            for (int i = 0; i < context_.robotCount(); ++i)
+            {
+                forwardOnly_.push_back(context_.robot(i));
+                forwardOnly_.back().reedsShepp = false;
+                forwardOnly_.back().steering.reset();
+            }
         }
 
         ~Pass()
@@ -253,11 +259,27 @@ namespace ompl_pushr
         }
 
         /** The path with steps a..b of \e robot's path replaced by its steering curve, in best_, if that
-            saves more than \e least steps and is clear; returns the steps saved (0: refused). */
+            saves more than \e least steps and is clear; returns the steps saved (0: refused). A Reeds-Shepp
+            curve with a reverse piece is followed by the forward-only (Dubins) curve between the same poses:
+            longer, but without the reversing and gear-change penalties, and elsewhere. */
         int tryShortcut(int robot, int a, int b, int least)
         {
+            bool reverses = false;
+            const int gain = tryCurve(robot, context_.robot(robot), a, b, least, reverses);
+            if (!reverses)
+                return gain;
+            if (maxAttempts_ > 0 && statistics_.attempts >= maxAttempts_)
+                return gain;
+            ++statistics_.attempts;
+            const int forward = tryCurve(robot, forwardOnly_[robot], a, b, std::max(least, gain), reverses);
+            return std::max(gain, forward);
+        }
+
+        /** tryShortcut() with the curves of \e model; \e reverses tells whether its curve has a reverse piece. */
+        int tryCurve(int robot, const detail::RobotPlanningModel &model, int a, int b, int least, bool &reverses)
+        {
             const RobotPath &path = paths_[robot];
-            const detail::RobotPlanningModel &model = context_.robot(robot);
+            reverses = false;
             const Pose2 &from = path.poses[a];
             const Pose2 &to = path.poses[b];
             auto *s1 = from_->as<ob::SE2StateSpace::StateType>();
@@ -273,6 +295,8 @@ namespace ompl_pushr
                 return 0;
             const Pose2 end = detail::splitIntoSteps(segments, count, context_.settings().stepLength, from, curvePoses_,
                                                      curveMotions_);
+            for (int k = 0; k < count; ++k)
+                reverses = reverses || segments[k].length < 0.0;
             const int m = static_cast<int>(curveMotions_.size());
             const int span = b - a;
             if (span - m <= least || distanceXY(end, to) > kPoseTolerance ||
@@ -416,6 +440,8 @@ namespace ompl_pushr
         bool keepCost_;
         ShortcutStatistics &statistics_;
         std::vector<RobotPath> paths_;
+        /** Every robot's model steering with Dubins curves (see tryShortcut()). */
+        std::vector<detail::RobotPlanningModel> forwardOnly_;
         RobotPath best_;
         std::shared_ptr<ob::SE2StateSpace> se2_;
         ob::State *from_{nullptr};
