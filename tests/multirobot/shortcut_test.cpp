@@ -244,7 +244,7 @@ TEST(MultiRobotShortcutter, ClcbsPlansGetNoWorseStayValidAndAreReproducible)
     EXPECT_TRUE(report.valid) << test::describe(report);
     EXPECT_FALSE(statistics.reverted);
     EXPECT_TRUE(statistics.skipped.empty()) << statistics.skipped;
-    // Measured: 10 steps saved by 7 shortcuts (flowtime 264 -> 254 s), the search cost not raised.
+    // Measured: 13 steps saved by 9 shortcuts (flowtime 264 -> 251 s), the search cost not raised.
     EXPECT_GE(statistics.accepted, 5u);
     EXPECT_LE(output.cost, input.cost + 1e-6);
     EXPECT_LE(output.flowtime, input.flowtime - 5.0);
@@ -253,7 +253,7 @@ TEST(MultiRobotShortcutter, ClcbsPlansGetNoWorseStayValidAndAreReproducible)
     for (std::size_t i = 0; i < problem.robotCount(); ++i)
         EXPECT_LE(arrivalStep(output.trajectories[i]), arrivalStep(input.trajectories[i])) << "robot " << i;
 
-    // Letting the cost rise buys more time here (measured: 14 steps, flowtime 250 s, makespan 17 -> 16 s).
+    // Letting the cost rise buys more time here (measured: 17 steps, flowtime 247 s, makespan 17 -> 16 s).
     MultiRobotShortcutter anyCost(problem, parameters);
     anyCost.setKeepCost(false);
     const MultiRobotSolution faster = anyCost.shortcut(input, 60.0);

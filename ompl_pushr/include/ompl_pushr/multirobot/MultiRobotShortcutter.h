@@ -38,7 +38,8 @@ namespace ompl_pushr
         ascending, end step b descending), it replaces the stretch from step a to step b by the robot's
         steering curve between the two poses (Reeds-Shepp with reverse, Dubins without: the curve the
         analytic shot of the low level drives), split into steps of at most one step length with whole
-        curve pieces each, exactly as the shot is. A candidate is tried only if those steps are fewer
+        curve pieces each, exactly as the shot is; a Reeds-Shepp curve with a reverse piece is followed by
+        the Dubins curve between the same poses. A candidate is tried only if those steps are fewer
         than b - a; the rest of the path then runs that many steps earlier (re-timed), or, if that
         collides, with waits at pose b inserted to give back some of the gain (never all of it). It is
         kept only if the new steps clear the obstacles and bounds and the whole re-timed remainder,
