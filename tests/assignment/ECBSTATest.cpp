@@ -204,9 +204,9 @@ TEST_F(ECBSTATest, IdleRobotMakesWayAndCostsItsLastMove)
         grid->setBlocked({x, 1});
     TaskAssignmentProblem problem;
     problem.grid = grid;
-    problem.starts = {{0, 0}, {2, 0}};
+    problem.starts = {{2, 0}, {0, 0}};
     problem.tasks = {{{4, 0}}};
-    problem.eligible = {{true}, {false}};
+    problem.eligible = {{false}, {true}};
     const TaskAssignmentSolution solution = solve(problem, 1.0);
     ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
     EXPECT_TRUE(checkSolution(problem, solution).empty()) << describe(checkSolution(problem, solution));
@@ -495,4 +495,36 @@ TEST_F(ECBSTATest, RepairSolvesTheBundledInstanceWhereTheFocalSearchStalls)
     unrepaired.setRepairAfter(0);
     const TaskAssignmentSolution stalled = unrepaired.solve(ompl::base::timedPlannerTerminationCondition(2.0));
     EXPECT_FALSE(stalled.solved());
+}
+
+TEST_F(ECBSTATest, RepairMovesAnIdleRobotOutOfTheWay)
+{
+    // A corridor y = 0 from x = 0 to 4 with one pocket at (3, 1). Robot 1 goes from (0, 0) to (4, 0);
+    // robot 0 has no task and stands at (2, 0): it has to step twice, into the pocket, to let robot 1
+    // pass. Planned first, robot 0 stays put in the root, so the root has a conflict; the repair at the
+    // first expansion must find the way out (two steps for a robot without a task), whichever objective.
+    auto grid = std::make_shared<GridMap>(5, 2);
+    for (int x : {0, 1, 2, 4})
+        grid->setBlocked({x, 1});
+    TaskAssignmentProblem problem;
+    problem.grid = grid;
+    problem.starts = {{2, 0}, {0, 0}};
+    problem.tasks = {{{4, 0}}};
+    problem.eligible = {{false}, {true}};
+    for (bool goalWaitsFree : {false, true})
+    {
+        problem.goalWaitsFree = goalWaitsFree;
+        // w = 1.5: the root's bound 4 lets the repair return the optimum 6 at once.
+        ECBSTA solver(problem);
+        solver.setSuboptimality(1.5);
+        solver.setRepairAfter(1);
+        const TaskAssignmentSolution solution = solver.solve(ompl::base::timedPlannerTerminationCondition(5.0));
+        SCOPED_TRACE(goalWaitsFree ? "goal waits free" : "rest time");
+        ASSERT_TRUE(solution.solved()) << solution.message;
+        EXPECT_TRUE(solution.repaired);
+        EXPECT_EQ(solution.cost, 6);
+        EXPECT_EQ(solution.cost, bruteForceOptimum(problem));
+        EXPECT_EQ(solution.paths[0].back(), (GridCell{3, 1}));
+        EXPECT_TRUE(checkSolution(problem, solution).empty()) << describe(checkSolution(problem, solution));
+    }
 }

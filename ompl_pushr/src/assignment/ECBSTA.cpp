@@ -469,7 +469,8 @@ namespace ompl_pushr
             replanning the robots involved one at a time, each optimally against all the others (in a
             few orders, then everyone). Any conflict-free result within the focal threshold keeps the
             bound, since the threshold is at most w times the lower bound. True if \e node now holds
-            such plans. The budget doubles after each attempt, so repairs cost a bounded share. */
+            such plans; it is then returned as the solution and never branched on (its replanned robots
+            carry no constraints). */
         /** A repair is due after the first repairAfter high-level expansions, then after twice as many
             each time: a search that runs for E expansions tries at most log2(E / repairAfter) + 1. */
         bool repairDue() const { return nextRepairAt_ != 0 && highLevelExpansions_ >= nextRepairAt_; }
@@ -531,7 +532,12 @@ namespace ompl_pushr
             for (std::size_t i = 0; i < involved.size(); ++i)
                 if (!involved[i])
                     orders.back().push_back(i);
-            return orders;
+            // Few conflicting robots have few orders: try each once.
+            std::vector<std::vector<std::size_t>> distinct;
+            for (auto &order : orders)
+                if (std::find(distinct.begin(), distinct.end(), order) == distinct.end())
+                    distinct.push_back(std::move(order));
+            return distinct;
         }
 
         /** Replans \e node's robots in each of \e orders (a robot that finds no path goes first in a
@@ -560,6 +566,8 @@ namespace ompl_pushr
                     const bool found = repair.replanInOrder(plans, order, budget, least, &failed);
                     if (repair.aborted())
                         return std::nullopt;
+                    if (!found && failed == 0)
+                        break;  // the first robot itself has no path: another order of the rest cannot help
                     if (!found)
                     {
                         std::rotate(order.begin(), order.begin() + static_cast<long>(failed),

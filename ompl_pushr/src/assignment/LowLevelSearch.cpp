@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 #include <unordered_set>
 
@@ -113,8 +115,16 @@ namespace ompl_pushr::ecbsta
     {
     }
 
+    bool OccupancyGrid::fits(std::size_t cellCount, int horizon)
+    {
+        return horizon <= 0 || cellCount <= kDenseTableLimit / static_cast<std::size_t>(horizon);
+    }
+
     void OccupancyGrid::grow(int horizon)
     {
+        if (!fits(cellCount_, horizon))
+            throw std::length_error("occupancy grid of " + std::to_string(cellCount_) + " cells x " +
+                                    std::to_string(horizon) + " steps");
         owner_.resize(static_cast<std::size_t>(horizon) * cellCount_, -1);
         for (int t = horizon_; t < horizon; ++t)
             for (std::size_t cell = 0; cell < cellCount_; ++cell)
@@ -261,9 +271,13 @@ namespace ompl_pushr::ecbsta
         // After the last constraint nothing can delay the robot any more, so an optimal path needs at
         // most that time plus an unconstrained route; capping time there keeps the search finite (and
         // makes "no path" a proof) without losing any optimal path.
-        const long longestRoute = static_cast<long>(waypointCount) * static_cast<long>(grid.freeCellCount());
-        const int timeCap =
-            static_cast<int>(std::min<long>(INT_MAX / 2, std::max(constraints.latestTime(), 0) + 1 + longestRoute));
+        // Obstacles delay the robot until they all rest, and even a robot without a task may have to
+        // travel to a cell where it can rest.
+        const long routes = request.obstacles ? std::max(waypointCount, 1) : waypointCount;
+        const long longestRoute = routes * static_cast<long>(grid.freeCellCount());
+        const int lastDelay =
+            std::max({constraints.latestTime(), 0, request.obstacles ? request.obstacles->horizon() : 0});
+        const int timeCap = static_cast<int>(std::min<long>(INT_MAX / 2, lastDelay + 1 + longestRoute));
 
         const auto heuristic = [&](int cell, int waypoint, int time)
         {

@@ -55,6 +55,14 @@ namespace ompl_pushr::ecbsta
     public:
         OccupancyGrid(std::size_t cellCount, const std::vector<TaskCells> &tasks);
 
+        /** Whether a grid of \e cellCount cells until \e horizon stays within the dense-table size
+            (2^23 entries, 32 MB); add() throws std::length_error beyond it. */
+        static bool fits(std::size_t cellCount, int horizon);
+
+        /** From this time on every robot added rests. */
+        int horizon() const { return horizon_; }
+        std::size_t cellCount() const { return cellCount_; }
+
         void add(std::size_t robot, const AgentPlan &plan);
         void remove(std::size_t robot, const AgentPlan &plan);
 

@@ -19,12 +19,18 @@ namespace ompl_pushr::ecbsta
     {
     }
 
-    OccupancyGrid PriorityRepair::obstaclesOf(const PlanSet &plans, std::size_t except) const
+    std::optional<OccupancyGrid> PriorityRepair::obstaclesOf(const PlanSet &plans, std::size_t except) const
     {
-        OccupancyGrid obstacles(distances_.grid().cellCount(), tasks_);
+        int horizon = 0;
+        for (const auto &plan : plans)
+            if (plan)
+                horizon = std::max(horizon, plan->restTime());
+        if (!OccupancyGrid::fits(distances_.grid().cellCount(), horizon))
+            return std::nullopt;
+        std::optional<OccupancyGrid> obstacles(std::in_place, distances_.grid().cellCount(), tasks_);
         for (std::size_t robot = 0; robot < plans.size(); ++robot)
             if (robot != except && plans[robot])
-                obstacles.add(robot, *plans[robot]);
+                obstacles->add(robot, *plans[robot]);
         return obstacles;
     }
 
@@ -69,19 +75,20 @@ namespace ompl_pushr::ecbsta
             plans[robot] = nullptr;
             pending += leastCost[robot];
         }
-        OccupancyGrid obstacles = obstaclesOf(plans, plans.size());
+        std::optional<OccupancyGrid> obstacles = obstaclesOf(plans, plans.size());
         for (std::size_t k = 0; k < order.size(); ++k)
         {
             const std::size_t robot = order[k];
             pending -= leastCost[robot];
-            plans[robot] = replan(obstacles, robot, taskOf[k], budget - pending);
-            if (!plans[robot])
+            if (obstacles)
+                plans[robot] = replan(*obstacles, robot, taskOf[k], budget - pending);
+            if (!obstacles || !plans[robot] || !OccupancyGrid::fits(obstacles->cellCount(), plans[robot]->restTime()))
             {
                 if (failed)
-                    *failed = k;
+                    *failed = obstacles ? k : 0;
                 return false;
             }
-            obstacles.add(robot, *plans[robot]);
+            obstacles->add(robot, *plans[robot]);
             budget -= plans[robot]->cost;
         }
         return true;
@@ -93,21 +100,24 @@ namespace ompl_pushr::ecbsta
         for (unsigned int sweep = 0; sweep < sweeps; ++sweep)
         {
             bool changed = false;
-            OccupancyGrid obstacles = obstaclesOf(plans, plans.size());
+            std::optional<OccupancyGrid> obstacles = obstaclesOf(plans, plans.size());
+            if (!obstacles)
+                return saved;
             for (std::size_t robot = 0; robot < plans.size(); ++robot)
             {
-                obstacles.remove(robot, *plans[robot]);
-                auto better = replan(obstacles, robot, plans[robot]->task, plans[robot]->cost - 1);
+                obstacles->remove(robot, *plans[robot]);
+                auto better = replan(*obstacles, robot, plans[robot]->task, plans[robot]->cost - 1);
                 if (aborted_)
                     return saved;
-                // The current path avoids the same obstacles, so the optimum is never dearer.
-                if (better)
+                // The current path avoids the same obstacles, so the optimum is never dearer. (With free
+                // goal waits a cheaper path may rest later; the grid must still hold it.)
+                if (better && OccupancyGrid::fits(obstacles->cellCount(), better->restTime()))
                 {
                     saved += plans[robot]->cost - better->cost;
                     plans[robot] = std::move(better);
                     changed = true;
                 }
-                obstacles.add(robot, *plans[robot]);
+                obstacles->add(robot, *plans[robot]);
             }
             if (!changed)
                 break;
@@ -165,6 +175,8 @@ namespace ompl_pushr::ecbsta
             total += plan->cost;
         const long start = total;
         const std::size_t groupSize = std::min(kGroupSize, plans.size());
+        if (!obstaclesOf(plans, plans.size()))
+            return 0;
         // With few robots every group is all of them, and a few orders are all there is to try.
         if (groupSize == plans.size())
             iterations = std::min<unsigned int>(iterations, static_cast<unsigned int>(plans.size()));

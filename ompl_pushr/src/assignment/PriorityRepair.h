@@ -6,6 +6,7 @@
 #include <climits>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -54,8 +55,9 @@ namespace ompl_pushr::ecbsta
         std::size_t expansions() const { return expansions_; }
 
     private:
-        /** The plans (null entries skipped, \e except too) as obstacles. */
-        OccupancyGrid obstaclesOf(const PlanSet &plans, std::size_t except) const;
+        /** The plans (null entries skipped, \e except too) as obstacles; none if the grid would be
+            larger than OccupancyGrid::fits allows (the repair and improvement then do nothing). */
+        std::optional<OccupancyGrid> obstaclesOf(const PlanSet &plans, std::size_t except) const;
 
         /** A group of robots to replan together: alternately the most delayed robot (drawn with
             probability by delay) with the robots that use the cells of its unobstructed path, and a
