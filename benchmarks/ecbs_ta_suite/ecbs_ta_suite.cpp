@@ -66,31 +66,64 @@ namespace
     /** ECBS-TA parameters given as NAME=VALUE (`--param`), applied to every solver. */
     using ParamSettings = std::vector<std::pair<std::string, std::string>>;
 
-    /** Splits and checks `--param` values against a solver's parameter set; throws po::error. */
+    /** The same number, or the same text: how a parameter's value reads back after setting it. */
+    bool sameValue(const std::string &given, const std::string &readBack)
+    {
+        if (given == readBack)
+            return true;
+        try
+        {
+            std::size_t used = 0;
+            const double value = std::stod(given, &used);
+            return used == given.size() && std::isfinite(value) && value == std::stod(readBack);
+        }
+        catch (const std::exception &)
+        {
+            return false;
+        }
+    }
+
+    /** Splits and checks `--param` values against a solver's parameter set; throws po::error. A value
+        counts only if it reads back as given: OMPL's parsing keeps the old value on "abc" and wraps "-1"
+        round for unsigned parameters. */
     ParamSettings parseParams(const std::vector<std::string> &texts)
     {
         ParamSettings settings;
         ompl_pushr::ECBSTA probe(
             ompl_pushr::TaskAssignmentProblem{std::make_shared<ompl_pushr::GridMap>(1, 1), {}, {}});
+        std::vector<std::string> names;
+        probe.params().getParamNames(names);
+        std::string known;
+        for (const auto &name : names)
+            known += (known.empty() ? "" : ", ") + name;
+        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // our message says it all
         for (const std::string &text : texts)
         {
             const auto equals = text.find('=');
             if (equals == std::string::npos || equals == 0)
-                throw po::error("--param needs NAME=VALUE, got '" + text + "'");
-            settings.emplace_back(text.substr(0, equals), text.substr(equals + 1));
-            if (!probe.params().setParam(settings.back().first, settings.back().second))
-                throw po::error("--param " + text + ": unknown parameter or bad value (parameters: " +
-                                [&]
-                                {
-                                    std::vector<std::string> names;
-                                    probe.params().getParamNames(names);
-                                    std::string joined;
-                                    for (const auto &name : names)
-                                        joined += (joined.empty() ? "" : ", ") + name;
-                                    return joined;
-                                }() +
-                                ")");
+                throw po::error("--param " + text + ": needs NAME=VALUE");
+            const std::string name = text.substr(0, equals), value = text.substr(equals + 1);
+            if (name == "suboptimality")
+                throw po::error("--param " + text + ": give the bound with --w");
+            if (!probe.params().hasParam(name))
+                throw po::error("--param " + text + ": no parameter '" + name + "' (parameters: " + known + ")");
+            std::string readBack;
+            bool accepted = false;
+            try
+            {
+                accepted = probe.params().setParam(name, value) && probe.params().getParam(name, readBack) &&
+                           sameValue(value, readBack);
+            }
+            catch (const std::exception &)  // a setter refusing the value (e.g. suboptimality < 1)
+            {
+            }
+            if (!accepted)
+                throw po::error("--param " + text + ": bad value '" + value + "' for '" + name +
+                                "' (numbers in range; 0 or 1 for switches)");
+            settings.emplace_back(name, value);
         }
+        ompl::msg::setLogLevel(level);
         return settings;
     }
 

@@ -3,6 +3,22 @@
 if(NOT OMPL_PUSHR_BUILD_BENCHMARKS)
     return()
 endif()
+# ecbs_ta_suite's --param: a declared parameter reaches the solver, a bad one is refused with exit code 2
+# and a message naming it, before any instance runs.
+add_test(NAME benchmarks.ecbs_ta_suite_params
+    COMMAND $<TARGET_FILE:ecbs_ta_suite> --filter u_map_8by8_obst12_agents19_ex0 --w 1.1 --param repair_after=1
+        --param improvement_sweeps=0 --param improvement_iterations=0 --verbose)
+set_tests_properties(benchmarks.ecbs_ta_suite_params PROPERTIES TIMEOUT 60 LABELS benchmarks
+    PASS_REGULAR_EXPRESSION "repair_after' is now: '1'.*solved 1/1")
+foreach(_bad "improvement_sweeps=-1" "repair_after=abc" "no_such_parameter=1" "suboptimality=1.1" "repair_after")
+    string(MAKE_C_IDENTIFIER "${_bad}" _name)
+    add_test(NAME benchmarks.ecbs_ta_suite_refuses_${_name}
+        COMMAND sh -c "out=$(\"$0\" --filter u_map_8by8_obst12_agents5_ex0 --param \"$1\" 2>&1); rc=$?; \
+echo \"$out\"; test $rc -eq 2 && echo \"$out\" | head -1 | grep -qF -- \"--param $1\""
+            $<TARGET_FILE:ecbs_ta_suite> "${_bad}")
+    set_tests_properties(benchmarks.ecbs_ta_suite_refuses_${_name} PROPERTIES TIMEOUT 60 LABELS benchmarks)
+endforeach()
+
 find_program(OMPL_PUSHR_BENCHMARK_STATISTICS ompl_benchmark_statistics)
 if(NOT OMPL_PUSHR_BENCHMARK_STATISTICS)
     message(WARNING "ompl_benchmark_statistics (Debian's ompl-demos) not found: no benchmark database tests")
