@@ -19,6 +19,16 @@ echo \"$out\"; test $rc -eq 2 && echo \"$out\" | head -1 | grep -qF -- \"--param
     set_tests_properties(benchmarks.ecbs_ta_suite_refuses_${_name} PROPERTIES TIMEOUT 60 LABELS benchmarks)
 endforeach()
 
+# The instance generator: seeded (the same seed writes the same files), refuses to overwrite, and its
+# instances are solvable ones ecbs_ta_suite reads.
+add_test(NAME benchmarks.ecbs_ta_generate
+    COMMAND sh -c "set -e; d=$(mktemp -d); trap 'rm -rf \"$d\"' EXIT; \
+\"$0\" \"$d/a\" --count 3 --seed 5 --agents 20; \"$0\" \"$d/b\" --count 3 --seed 5 --agents 20; \
+diff -r \"$d/a\" \"$d/b\"; if \"$0\" \"$d/a\" --count 1 --seed 5 --agents 20 2>/dev/null; then exit 1; fi; \
+\"$1\" \"$d/a\" --w 1.3 --time-limit 30 2>&1 | grep -q 'solved 3/3'"
+        ${PROJECT_SOURCE_DIR}/scripts/ecbs_ta_generate.py $<TARGET_FILE:ecbs_ta_suite>)
+set_tests_properties(benchmarks.ecbs_ta_generate PROPERTIES TIMEOUT 120 LABELS benchmarks)
+
 find_program(OMPL_PUSHR_BENCHMARK_STATISTICS ompl_benchmark_statistics)
 if(NOT OMPL_PUSHR_BENCHMARK_STATISTICS)
     message(WARNING "ompl_benchmark_statistics (Debian's ompl-demos) not found: no benchmark database tests")
