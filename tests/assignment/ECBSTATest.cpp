@@ -204,9 +204,9 @@ TEST_F(ECBSTATest, IdleRobotMakesWayAndCostsItsLastMove)
         grid->setBlocked({x, 1});
     TaskAssignmentProblem problem;
     problem.grid = grid;
-    problem.starts = {{2, 0}, {0, 0}};
+    problem.starts = {{0, 0}, {2, 0}};
     problem.tasks = {{{4, 0}}};
-    problem.eligible = {{false}, {true}};
+    problem.eligible = {{true}, {false}};
     const TaskAssignmentSolution solution = solve(problem, 1.0);
     ASSERT_EQ(solution.status, PlanningStatus::Solved) << solution.message;
     EXPECT_TRUE(checkSolution(problem, solution).empty()) << describe(checkSolution(problem, solution));
