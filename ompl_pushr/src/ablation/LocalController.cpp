@@ -63,6 +63,9 @@ namespace ompl_pushr
         require(std::isfinite(p.reverseFraction) && p.reverseFraction >= 0.0 && p.reverseFraction <= 1.0,
                 "reverseFraction must lie in [0, 1]");
         require(std::isfinite(p.yieldFactor) && p.yieldFactor >= 0.0, "yieldFactor must be non-negative");
+        require(std::isfinite(p.recoveryTime) && p.recoveryTime >= 0.0, "recoveryTime must be non-negative");
+        require(std::isfinite(p.passingWeight) && p.passingWeight >= 0.0 && positive(p.passingRadius),
+                "passingWeight must be non-negative and passingRadius positive");
         require(positive(p.freeSteeringLimit) && p.freeSteeringLimit < M_PI_2,
                 "freeSteeringLimit must be in (0, pi/2)");
         require(positive(p.goalHorizon) && positive(p.maxTimeToCollision) && positive(p.predictionStep),
@@ -106,12 +109,20 @@ namespace ompl_pushr
             switch (phase_)
             {
                 case LocalPhase::ToPreGoal:
-                    goal_ = offsetAlongHeading(approach_, -parameters_.preGoalDistance);
+                {
+                    // A car at lateral offset e from the axis merges onto it along two opposite arcs of the
+                    // turning radius R within sqrt(4 R e - e^2) (2 R beyond e = 2 R): the pre-goal lies at
+                    // least that far behind, so that it stays reachable from the side.
+                    const double radius = physics_.car.wheelbase / std::tan(parameters_.freeSteeringLimit);
+                    const double e = std::min(std::fabs(lateral), 2.0 * radius);
+                    const double merge = std::sqrt(std::max(0.0, 4.0 * radius * e - e * e));
+                    goal_ = offsetAlongHeading(approach_, -std::max(parameters_.preGoalDistance, merge));
                     if (onBumper <= parameters_.contactTolerance)
                         phase_ = LocalPhase::Push;
                     else if (distanceXY(pose, goal_) <= parameters_.waypointTolerance || onAxis)
                         phase_ = LocalPhase::ToBlock;
                     break;
+                }
                 case LocalPhase::ToBlock:
                     // Slightly beyond the contact pose, so that the car closes the gap to the block.
                     goal_ =
@@ -166,44 +177,108 @@ namespace ompl_pushr
         return control;
     }
 
+    std::vector<CarControl> LocalController::sampleControls(double limit, bool forward, bool reverse) const
+    {
+        const LocalControllerParameters &p = parameters_;
+        std::vector<double> speeds;
+        if (forward)
+            for (double fraction : p.speedFractions)
+                speeds.push_back(fraction * p.speed);
+        if (reverse && p.reverseFraction > 0.0)
+            speeds.push_back(-p.reverseFraction * p.speed);
+        const unsigned samples = p.steeringSamples;
+        std::vector<CarControl> controls;
+        for (double speed : speeds)
+            for (unsigned k = 0; k < samples; ++k)
+                controls.push_back({speed, samples == 1 ? 0.0
+                                                        : -limit + 2.0 * limit * static_cast<double>(k) /
+                                                                       static_cast<double>(samples - 1)});
+        return controls;
+    }
+
+    CarControl LocalController::bestControl(const Simulator &world, const Pose2 &pose, double limit,
+                                            const std::vector<OtherRobotState> &others, double collisionWeight,
+                                            double *cost) const
+    {
+        CarControl best;
+        double bestCost = score(world, pose, best, others, collisionWeight, INFINITY);
+        for (const CarControl &control : sampleControls(limit, true, true))
+        {
+            const double penalty = control.speed < 0.0 ? parameters_.reverseWeight : 0.0;
+            const double value = score(world, pose, control, others, collisionWeight, bestCost - penalty) + penalty;
+            if (value < bestCost)
+            {
+                bestCost = value;
+                best = control;
+            }
+        }
+        if (cost != nullptr)
+            *cost = bestCost;
+        return best;
+    }
+
     CarControl LocalController::chooseControl(const Simulator &world, std::size_t robot,
                                               const std::vector<OtherRobotState> &others)
     {
+        const LocalControllerParameters &p = parameters_;
         const Pose2 &pose = world.carPose(robot);
+        const LocalPhase before = phase_;
         updatePhase(world, pose);
+        if (phase_ != before)
+            recoveryEnd_ = -1.0;
         if (phase_ == LocalPhase::Done)
             return {};
         if (phase_ == LocalPhase::Release)
-            return {-0.5 * parameters_.speed, 0.0};
+            return {-0.5 * p.speed, 0.0};
 
-        const double limit = phase_ == LocalPhase::ToPreGoal ? parameters_.freeSteeringLimit : pushSteering_;
-        const double collisionWeight =
-            parameters_.collisionWeight * (1.0 + parameters_.yieldFactor * static_cast<double>(robot));
-        CarControl best;
-        double bestCost = score(world, pose, best, others, collisionWeight, INFINITY);
-        const unsigned samples = parameters_.steeringSamples;
-        std::vector<double> speeds;
-        for (double fraction : parameters_.speedFractions)
-            speeds.push_back(fraction * parameters_.speed);
-        if (parameters_.reverseFraction > 0.0)
-            speeds.push_back(-parameters_.reverseFraction * parameters_.speed);
-        for (double speed : speeds)
-            for (unsigned k = 0; k < samples; ++k)
+        const double limit = phase_ == LocalPhase::ToPreGoal ? p.freeSteeringLimit : pushSteering_;
+        const double collisionWeight = p.collisionWeight * (1.0 + p.yieldFactor * static_cast<double>(robot));
+        const double now = world.time();
+        const double radius = physics_.car.wheelbase / std::tan(limit);
+        const double margin = p.waypointTolerance;
+        if (recoveryEnd_ <= now)
+        {
+            const CarControl best = bestControl(world, pose, limit, others, collisionWeight, nullptr);
+            if (best.speed != 0.0 || phase_ == LocalPhase::Push || p.recoveryTime <= 0.0 ||
+                turningClearance(pose, radius) >= margin)
+                return best;
+            // Standing still wins with the waypoint inside the turning circle, where no forward arc reaches it
+            // and straight-line progress stays put for good. If standing still wins without the other robots
+            // too, the robot waits for nothing: back out.
+            if (bestControl(world, pose, limit, {}, collisionWeight, nullptr).speed != 0.0)
+                return best;
+            recoveryEnd_ = now + p.recoveryTime;
+        }
+        // Backing out: the free reverse arc that brings the waypoint furthest out of the turning circle, until
+        // it is out by the waypoint tolerance.
+        if (turningClearance(pose, radius) < margin)
+        {
+            CarControl reverse;
+            double clearance = -INFINITY;
+            for (const CarControl &control : sampleControls(limit, false, true))
             {
-                const double steering =
-                    samples == 1 ? 0.0
-                                 : -limit + 2.0 * limit * static_cast<double>(k) / static_cast<double>(samples - 1);
-                const CarControl control{speed, steering};
-                const double cost = score(world, pose, control, others, collisionWeight,
-                                          bestCost - (speed < 0.0 ? parameters_.reverseWeight : 0.0)) +
-                                    (speed < 0.0 ? parameters_.reverseWeight : 0.0);
-                if (cost < bestCost)
+                if (timeToCollision(world, pose, control, others) <= p.goalHorizon)
+                    continue;
+                const double value =
+                    turningClearance(holdControl(pose, control, p.goalHorizon, physics_.car.wheelbase), radius);
+                if (value > clearance)
                 {
-                    bestCost = cost;
-                    best = control;
+                    clearance = value;
+                    reverse = control;
                 }
             }
-        return best;
+            if (clearance > -INFINITY)
+                return reverse;
+        }
+        recoveryEnd_ = -1.0;
+        return bestControl(world, pose, limit, others, collisionWeight, nullptr);
+    }
+
+    double LocalController::turningClearance(const Pose2 &pose, double radius) const
+    {
+        const Pose2 inCar = relativePose(pose, goal_);
+        const double side = inCar.y >= 0.0 ? radius : -radius;
+        return std::hypot(inCar.x, inCar.y - side) - radius;
     }
 
     double LocalController::score(const Simulator &world, const Pose2 &pose, const CarControl &control,
@@ -244,7 +319,44 @@ namespace ompl_pushr
             ttc < p.maxTimeToCollision
                 ? collisionWeight * (1.0 / std::max(ttc, p.predictionStep) - 1.0 / p.maxTimeToCollision)
                 : 0.0;
-        return progress + collision;
+        return progress + collision + passingCost(pose, control, others);
+    }
+
+    double LocalController::passingCost(const Pose2 &pose, const CarControl &control,
+                                        const std::vector<OtherRobotState> &others) const
+    {
+        const LocalControllerParameters &p = parameters_;
+        // A robot with a block on its bumper cannot leave its stable set to keep the convention.
+        if (p.passingWeight <= 0.0 || phase_ == LocalPhase::Push)
+            return 0.0;
+        const double centreAhead = 0.5 * (physics_.car.bumperAhead - physics_.car.rearOverhang);
+        const auto steps = static_cast<unsigned>(std::ceil(p.maxTimeToCollision / p.predictionStep - 1e-9));
+        double cost = 0.0;
+        for (const OtherRobotState &other : others)
+        {
+            // A robot standing still is an obstacle like any other; the convention is between moving robots.
+            if (other.speed == 0.0)
+                continue;
+            double closest = INFINITY, side = 0.0;
+            for (unsigned k = 0; k <= steps; ++k)
+            {
+                const double time = std::min(p.maxTimeToCollision, k * p.predictionStep);
+                const Pose2 at = holdControl(pose, control, time, physics_.car.wheelbase);
+                const Pose2 body = offsetAlongHeading(at, centreAhead);
+                const Pose2 them =
+                    offsetAlongHeading(advanceAlongArc(other.pose, 0.0, other.speed * time), centreAhead);
+                const double distance = distanceXY(body, them);
+                if (distance < closest)
+                {
+                    closest = distance;
+                    side = -(them.x - body.x) * std::sin(at.yaw) + (them.y - body.y) * std::cos(at.yaw);
+                }
+            }
+            // Passing with the other robot on the right breaks the convention.
+            if (closest < p.passingRadius && side < 0.0)
+                cost += p.passingWeight * (1.0 - closest / p.passingRadius);
+        }
+        return cost;
     }
 
     void LocalController::axisOffsets(const Pose2 &pose, double &along, double &lateral) const
@@ -273,6 +385,9 @@ namespace ompl_pushr
         const Pose2 centre = offsetAlongHeading(pose, centreAhead);
         for (std::size_t o = 0; o < others.size(); ++o)
             previous[o] = distanceXY(centre, offsetAlongHeading(others[o].pose, centreAhead));
+        std::vector<double> previousBlock(allBlocks_.size());
+        for (std::size_t j = 0; j < allBlocks_.size(); ++j)
+            previousBlock[j] = distanceXY(centre, world.blockPose(j));
         const auto steps = static_cast<unsigned>(std::ceil(p.maxTimeToCollision / p.predictionStep - 1e-9));
         for (unsigned k = 1; k <= steps; ++k)
         {
@@ -295,9 +410,12 @@ namespace ompl_pushr
                     continue;
                 const Pose2 &block = world.blockPose(j);
                 const double blockRadius = std::sqrt(0.5) * allBlocks_[j].size;
-                if (distanceXY(body, block) < p.robotRadius + blockRadius ||
+                const double distance = distanceXY(body, block);
+                // As with robots: a block already within the disc only counts while the robot closes in.
+                if ((distance < p.robotRadius + blockRadius && distance < previousBlock[j]) ||
                     (pushing && distanceXY(carried, block) < blockRadius + std::sqrt(0.5) * ownSize))
                     return time;
+                previousBlock[j] = distance;
             }
             if (footprintCollides(footprint, at, environment_))
                 return time;

@@ -42,9 +42,23 @@ namespace ompl_pushr
             only win when standing still would be hit, so a robot backs out of another's way. */
         double reverseFraction{0.5};
         double reverseWeight{0.2};
+        /** \brief Dead-end recovery, at most this long (s; 0: none). A car whose waypoint lies inside its
+            turning circle reaches it by no forward arc, and straight-line progress keeps it there. When, not
+            pushing, standing still wins there even with the other robots ignored (it waits for nothing), the
+            car backs out, each period along the free reverse arc (no predicted collision within goalHorizon)
+            that brings the waypoint furthest out of the turning circle, until it lies waypointTolerance
+            outside. */
+        double recoveryTime{5.0};
         /** \brief Robot k weighs collisions (1 + yieldFactor k) times: a fixed order of courtesy that
             breaks the symmetric standoffs of identical reciprocal controllers (0: none). */
         double yieldFactor{1.0};
+        /** \brief Passing side, a convention every robot keeps so that reciprocal avoidance agrees on a side:
+            an arc whose predicted closest approach to a moving robot (within maxTimeToCollision, others moving
+            on as in the collision prediction) comes within passingRadius (m) with that robot on the right
+            costs passingWeight * (1 - closest / passingRadius) metres (0: no convention). Two robots keeping
+            it pass head-on left to left, and at a crossing the one with the other on its right goes behind. */
+        double passingWeight{0.5};
+        double passingRadius{1.0};
         /** \brief A robot that has stood still this long counts as finished (it has given up) until it moves
             again: once every robot stands still the trial is at a fixed point and ends. */
         double stallTime{3.0};
@@ -78,14 +92,18 @@ namespace ompl_pushr
         - time to collision: k / ttc - k / max_ttc, where ttc is the first predicted time at which the robot's
           disc comes within robotRadius * 2 + safetyRadius of another robot's (others move on at their current
           speed along their heading) while approaching it, its disc meets a block other than the one it
-          carries or approaches, or its footprint leaves the arena or hits an obstacle.
-        The goal is the robot's current waypoint: a pre-goal behind its next block on the block's pushing
-        axis, then the block itself (the approach pose, CarGeometry::standoffPose(), at the pushing steering
-        limit), then, with the block on the bumper, the block's goal, scored at the block and with arcs
-        inside the stable set only (PushingPhysics::stableSteeringLimit()). A delivered block is backed away
-        from (the one reverse motion) and the next block of the robot's list follows. A block that falls off
-        is approached again. The blocks are observed where they are (the simulator's poses), as the
-        original's block marker. */
+          carries or approaches (a block already within the disc only while the robot closes in, as with
+          robots, so that it can back away), or its footprint leaves the arena or hits an obstacle;
+        - not pushing, the passing-side convention every robot keeps (passingWeight).
+        A car whose waypoint lies inside its turning circle and that waits for nothing backs out
+        (recoveryTime). The goal is the robot's current waypoint: a pre-goal behind its next block on the block's
+       pushing axis (preGoalDistance behind the approach pose, or farther for a car far off the axis: at least sqrt(4 R
+       e - e^2) behind for a lateral offset e up to 2 R, R the turning radius, what a car merging onto the axis along
+       two arcs needs), then the block itself (the approach pose, CarGeometry::standoffPose(), at the pushing steering
+       limit), then, with the block on the bumper, the block's goal, scored at the block and with arcs inside the stable
+       set only (PushingPhysics::stableSteeringLimit()). A delivered block is backed away from (the one reverse motion)
+       and the next block of the robot's list follows. A block that falls off is approached again. The blocks are
+       observed where they are (the simulator's poses), as the original's block marker. */
     class LocalController : public TrialController
     {
     public:
@@ -121,10 +139,26 @@ namespace ompl_pushr
         /** \brief The control of this period (computeControl() without the stall bookkeeping). */
         CarControl chooseControl(const Simulator &world, std::size_t robot, const std::vector<OtherRobotState> &others);
 
+        /** \brief The sampled arcs: forward at every speed fraction and/or reverse, steering evenly over
+            [-limit, limit]. */
+        std::vector<CarControl> sampleControls(double limit, bool forward, bool reverse) const;
+
+        /** \brief The cheapest of standing still and every sampled arc from \e pose; its cost in \e cost. */
+        CarControl bestControl(const Simulator &world, const Pose2 &pose, double limit,
+                               const std::vector<OtherRobotState> &others, double collisionWeight, double *cost) const;
+
+        /** \brief How far the current waypoint lies outside the turning circle (of \e radius) on its side of
+            \e pose, metres (negative inside: no forward arc reaches it). */
+        double turningClearance(const Pose2 &pose, double radius) const;
+
         /** \brief The cost of holding \e control, from \e pose; any value >= \e bound once it is known to
             reach it. */
         double score(const Simulator &world, const Pose2 &pose, const CarControl &control,
                      const std::vector<OtherRobotState> &others, double collisionWeight, double bound) const;
+
+        /** \brief The passing-side cost of holding \e control (LocalControllerParameters::passingWeight). */
+        double passingCost(const Pose2 &pose, const CarControl &control,
+                           const std::vector<OtherRobotState> &others) const;
 
         /** \brief Offset of \e pose from the current block's pushing axis: along it from the approach pose
             (negative = behind) and across it (m). */
@@ -148,6 +182,7 @@ namespace ompl_pushr
         double pushSteering_{0.0};  ///< the stable-set limit of the current block
         double stillSince_{-1.0};   ///< when the robot last began to stand still (-1: it moves)
         double lastTime_{0.0};      ///< time of the last computeControl()
+        double recoveryEnd_{-1.0};  ///< until when the car may back out of a dead end (-1: not recovering)
     };
 }  // namespace ompl_pushr
 
