@@ -197,6 +197,32 @@ TEST(LocalController, PushesOnlyInsideTheStableSet)
     EXPECT_EQ(distanceXY(world.blockPose(1), s.blocks[1].start), 0.0);  // the other block untouched
 }
 
+TEST(LocalController, ReachesABlockWhoseAxisLiesFarToTheSide)
+{
+    // S2.a's median assignment sends the car starting at (4, 0) to block 0 at (1, 4), whose pushing axis lies
+    // 3 m to its side. Alone, with no other robot, the controller used to arrive beside the pre-goal at the
+    // wrong heading, with the pre-goal inside its turning circle, and stand there for good (LC: 0.00 on S2.a).
+    const Scenario s = scenario("ex1");
+    AlgorithmContext context;
+    LocalController controller(context.local, s.physics, s.staticEnvironment(), s.blocks, {0});
+    Simulator world(SimulatorParameters{}, 0);
+    world.addCar(Pose2{4.0, 0.0, M_PI_2});
+    for (const Block &block : s.blocks)
+        world.addBlock(block.start, block.size);
+    bool pushed = false;
+    while (world.time() < 50.0 && !controller.isFinished())
+    {
+        const CarControl control = controller.computeControl(world, 0, world.time(), {});
+        pushed = pushed || controller.phase() == LocalPhase::Push;
+        world.step({control});
+    }
+    EXPECT_TRUE(pushed);
+    EXPECT_EQ(controller.phase(), LocalPhase::Done);
+    EXPECT_FALSE(controller.isStalled());
+    EXPECT_LE(distanceXY(world.blockPose(0), s.blocks[0].goal), kBlockGoalTolerance);
+    EXPECT_EQ(distanceXY(world.blockPose(1), s.blocks[1].start), 0.0);  // the other block untouched
+}
+
 TEST(AblationStudy, AggregatesTheTrialsItRanAndDoesNotDependOnJobsOrShards)
 {
     const std::vector<Scenario> scenarios = {scenario("ex1")};
