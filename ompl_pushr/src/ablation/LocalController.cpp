@@ -64,8 +64,6 @@ namespace ompl_pushr
                 "reverseFraction must lie in [0, 1]");
         require(std::isfinite(p.yieldFactor) && p.yieldFactor >= 0.0, "yieldFactor must be non-negative");
         require(std::isfinite(p.recoveryTime) && p.recoveryTime >= 0.0, "recoveryTime must be non-negative");
-        require(std::isfinite(p.passingWeight) && p.passingWeight >= 0.0 && positive(p.passingRadius),
-                "passingWeight must be non-negative and passingRadius positive");
         require(positive(p.freeSteeringLimit) && p.freeSteeringLimit < M_PI_2,
                 "freeSteeringLimit must be in (0, pi/2)");
         require(positive(p.goalHorizon) && positive(p.maxTimeToCollision) && positive(p.predictionStep),
@@ -319,44 +317,7 @@ namespace ompl_pushr
             ttc < p.maxTimeToCollision
                 ? collisionWeight * (1.0 / std::max(ttc, p.predictionStep) - 1.0 / p.maxTimeToCollision)
                 : 0.0;
-        return progress + collision + passingCost(pose, control, others);
-    }
-
-    double LocalController::passingCost(const Pose2 &pose, const CarControl &control,
-                                        const std::vector<OtherRobotState> &others) const
-    {
-        const LocalControllerParameters &p = parameters_;
-        // A robot with a block on its bumper cannot leave its stable set to keep the convention.
-        if (p.passingWeight <= 0.0 || phase_ == LocalPhase::Push)
-            return 0.0;
-        const double centreAhead = 0.5 * (physics_.car.bumperAhead - physics_.car.rearOverhang);
-        const auto steps = static_cast<unsigned>(std::ceil(p.maxTimeToCollision / p.predictionStep - 1e-9));
-        double cost = 0.0;
-        for (const OtherRobotState &other : others)
-        {
-            // A robot standing still is an obstacle like any other; the convention is between moving robots.
-            if (other.speed == 0.0)
-                continue;
-            double closest = INFINITY, side = 0.0;
-            for (unsigned k = 0; k <= steps; ++k)
-            {
-                const double time = std::min(p.maxTimeToCollision, k * p.predictionStep);
-                const Pose2 at = holdControl(pose, control, time, physics_.car.wheelbase);
-                const Pose2 body = offsetAlongHeading(at, centreAhead);
-                const Pose2 them =
-                    offsetAlongHeading(advanceAlongArc(other.pose, 0.0, other.speed * time), centreAhead);
-                const double distance = distanceXY(body, them);
-                if (distance < closest)
-                {
-                    closest = distance;
-                    side = -(them.x - body.x) * std::sin(at.yaw) + (them.y - body.y) * std::cos(at.yaw);
-                }
-            }
-            // Passing with the other robot on the right breaks the convention.
-            if (closest < p.passingRadius && side < 0.0)
-                cost += p.passingWeight * (1.0 - closest / p.passingRadius);
-        }
-        return cost;
+        return progress + collision;
     }
 
     void LocalController::axisOffsets(const Pose2 &pose, double &along, double &lateral) const

@@ -52,13 +52,6 @@ namespace ompl_pushr
         /** \brief Robot k weighs collisions (1 + yieldFactor k) times: a fixed order of courtesy that
             breaks the symmetric standoffs of identical reciprocal controllers (0: none). */
         double yieldFactor{1.0};
-        /** \brief Passing side, a convention every robot keeps so that reciprocal avoidance agrees on a side:
-            an arc whose predicted closest approach to a moving robot (within maxTimeToCollision, others moving
-            on as in the collision prediction) comes within passingRadius (m) with that robot on the right
-            costs passingWeight * (1 - closest / passingRadius) metres (0: no convention). Two robots keeping
-            it pass head-on left to left, and at a crossing the one with the other on its right goes behind. */
-        double passingWeight{0.5};
-        double passingRadius{1.0};
         /** \brief A robot that has stood still this long counts as finished (it has given up) until it moves
             again: once every robot stands still the trial is at a fixed point and ends. */
         double stallTime{3.0};
@@ -93,8 +86,7 @@ namespace ompl_pushr
           disc comes within robotRadius * 2 + safetyRadius of another robot's (others move on at their current
           speed along their heading) while approaching it, its disc meets a block other than the one it
           carries or approaches (a block already within the disc only while the robot closes in, as with
-          robots, so that it can back away), or its footprint leaves the arena or hits an obstacle;
-        - not pushing, the passing-side convention every robot keeps (passingWeight).
+          robots, so that it can back away), or its footprint leaves the arena or hits an obstacle.
         A car whose waypoint lies inside its turning circle and that waits for nothing backs out
         (recoveryTime). The goal is the robot's current waypoint: a pre-goal behind its next block on the block's
        pushing axis (preGoalDistance behind the approach pose, or farther for a car far off the axis: at least sqrt(4 R
@@ -155,10 +147,6 @@ namespace ompl_pushr
             reach it. */
         double score(const Simulator &world, const Pose2 &pose, const CarControl &control,
                      const std::vector<OtherRobotState> &others, double collisionWeight, double bound) const;
-
-        /** \brief The passing-side cost of holding \e control (LocalControllerParameters::passingWeight). */
-        double passingCost(const Pose2 &pose, const CarControl &control,
-                           const std::vector<OtherRobotState> &others) const;
 
         /** \brief Offset of \e pose from the current block's pushing axis: along it from the approach pose
             (negative = behind) and across it (m). */
