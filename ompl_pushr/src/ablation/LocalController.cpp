@@ -195,8 +195,7 @@ namespace ompl_pushr
     }
 
     CarControl LocalController::bestControl(const Simulator &world, const Pose2 &pose, double limit,
-                                            const std::vector<OtherRobotState> &others, double collisionWeight,
-                                            double *cost) const
+                                            const std::vector<OtherRobotState> &others, double collisionWeight) const
     {
         CarControl best;
         double bestCost = score(world, pose, best, others, collisionWeight, INFINITY);
@@ -210,8 +209,6 @@ namespace ompl_pushr
                 best = control;
             }
         }
-        if (cost != nullptr)
-            *cost = bestCost;
         return best;
     }
 
@@ -236,14 +233,14 @@ namespace ompl_pushr
         const double margin = p.waypointTolerance;
         if (recoveryEnd_ <= now)
         {
-            const CarControl best = bestControl(world, pose, limit, others, collisionWeight, nullptr);
+            const CarControl best = bestControl(world, pose, limit, others, collisionWeight);
             if (best.speed != 0.0 || phase_ == LocalPhase::Push || p.recoveryTime <= 0.0 ||
                 turningClearance(pose, radius) >= margin)
                 return best;
             // Standing still wins with the waypoint inside the turning circle, where no forward arc reaches it
             // and straight-line progress stays put for good. If standing still wins without the other robots
             // too, the robot waits for nothing: back out.
-            if (bestControl(world, pose, limit, {}, collisionWeight, nullptr).speed != 0.0)
+            if (bestControl(world, pose, limit, {}, collisionWeight).speed != 0.0)
                 return best;
             recoveryEnd_ = now + p.recoveryTime;
         }
@@ -269,7 +266,7 @@ namespace ompl_pushr
                 return reverse;
         }
         recoveryEnd_ = -1.0;
-        return bestControl(world, pose, limit, others, collisionWeight, nullptr);
+        return bestControl(world, pose, limit, others, collisionWeight);
     }
 
     double LocalController::turningClearance(const Pose2 &pose, double radius) const
@@ -346,9 +343,6 @@ namespace ompl_pushr
         const Pose2 centre = offsetAlongHeading(pose, centreAhead);
         for (std::size_t o = 0; o < others.size(); ++o)
             previous[o] = distanceXY(centre, offsetAlongHeading(others[o].pose, centreAhead));
-        std::vector<double> previousBlock(allBlocks_.size());
-        for (std::size_t j = 0; j < allBlocks_.size(); ++j)
-            previousBlock[j] = distanceXY(centre, world.blockPose(j));
         const auto steps = static_cast<unsigned>(std::ceil(p.maxTimeToCollision / p.predictionStep - 1e-9));
         for (unsigned k = 1; k <= steps; ++k)
         {
@@ -371,12 +365,9 @@ namespace ompl_pushr
                     continue;
                 const Pose2 &block = world.blockPose(j);
                 const double blockRadius = std::sqrt(0.5) * allBlocks_[j].size;
-                const double distance = distanceXY(body, block);
-                // As with robots: a block already within the disc only counts while the robot closes in.
-                if ((distance < p.robotRadius + blockRadius && distance < previousBlock[j]) ||
+                if (distanceXY(body, block) < p.robotRadius + blockRadius ||
                     (pushing && distanceXY(carried, block) < blockRadius + std::sqrt(0.5) * ownSize))
                     return time;
-                previousBlock[j] = distance;
             }
             if (footprintCollides(footprint, at, environment_))
                 return time;

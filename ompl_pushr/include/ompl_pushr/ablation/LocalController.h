@@ -64,7 +64,7 @@ namespace ompl_pushr
     /** \brief Where a LocalController is in its job. */
     enum class LocalPhase
     {
-        ToPreGoal,  ///< driving to the waypoint preGoalDistance behind the block's approach pose
+        ToPreGoal,  ///< driving to the waypoint behind the block's approach pose (preGoalDistance or farther)
         ToBlock,    ///< driving straight in until the block is on the bumper
         Push,       ///< pushing the block to its goal, steering inside the stable set
         Release,    ///< backing straight off the delivered block
@@ -85,17 +85,17 @@ namespace ompl_pushr
         - time to collision: k / ttc - k / max_ttc, where ttc is the first predicted time at which the robot's
           disc comes within robotRadius * 2 + safetyRadius of another robot's (others move on at their current
           speed along their heading) while approaching it, its disc meets a block other than the one it
-          carries or approaches (a block already within the disc only while the robot closes in, as with
-          robots, so that it can back away), or its footprint leaves the arena or hits an obstacle.
+          carries or approaches, or its footprint leaves the arena or hits an obstacle.
         A car whose waypoint lies inside its turning circle and that waits for nothing backs out
-        (recoveryTime). The goal is the robot's current waypoint: a pre-goal behind its next block on the block's
-       pushing axis (preGoalDistance behind the approach pose, or farther for a car far off the axis: at least sqrt(4 R
-       e - e^2) behind for a lateral offset e up to 2 R, R the turning radius, what a car merging onto the axis along
-       two arcs needs), then the block itself (the approach pose, CarGeometry::standoffPose(), at the pushing steering
-       limit), then, with the block on the bumper, the block's goal, scored at the block and with arcs inside the stable
-       set only (PushingPhysics::stableSteeringLimit()). A delivered block is backed away from (the one reverse motion)
-       and the next block of the robot's list follows. A block that falls off is approached again. The blocks are
-       observed where they are (the simulator's poses), as the original's block marker. */
+        (recoveryTime). The goal is the robot's current waypoint: a pre-goal behind its next block on the
+        block's pushing axis (preGoalDistance behind the approach pose, or farther for a car far off the axis:
+        at least sqrt(4 R e - e^2) behind for a lateral offset e up to 2 R, R the turning radius, what a car
+        merging onto the axis along two arcs needs), then the block itself (the approach pose,
+        CarGeometry::standoffPose(), at the pushing steering limit), then, with the block on the bumper, the
+        block's goal, scored at the block and with arcs inside the stable set only
+        (PushingPhysics::stableSteeringLimit()). A delivered block is backed away from (the one reverse motion)
+        and the next block of the robot's list follows. A block that falls off is approached again. The blocks
+        are observed where they are (the simulator's poses), as the original's block marker. */
     class LocalController : public TrialController
     {
     public:
@@ -135,9 +135,9 @@ namespace ompl_pushr
             [-limit, limit]. */
         std::vector<CarControl> sampleControls(double limit, bool forward, bool reverse) const;
 
-        /** \brief The cheapest of standing still and every sampled arc from \e pose; its cost in \e cost. */
+        /** \brief The cheapest of standing still and every sampled arc from \e pose. */
         CarControl bestControl(const Simulator &world, const Pose2 &pose, double limit,
-                               const std::vector<OtherRobotState> &others, double collisionWeight, double *cost) const;
+                               const std::vector<OtherRobotState> &others, double collisionWeight) const;
 
         /** \brief How far the current waypoint lies outside the turning circle (of \e radius) on its side of
             \e pose, metres (negative inside: no forward arc reaches it). */
