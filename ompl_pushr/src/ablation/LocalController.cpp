@@ -63,6 +63,7 @@ namespace ompl_pushr
         require(std::isfinite(p.reverseFraction) && p.reverseFraction >= 0.0 && p.reverseFraction <= 1.0,
                 "reverseFraction must lie in [0, 1]");
         require(std::isfinite(p.yieldFactor) && p.yieldFactor >= 0.0, "yieldFactor must be non-negative");
+        require(std::isfinite(p.recoveryTime) && p.recoveryTime >= 0.0, "recoveryTime must be non-negative");
         require(positive(p.freeSteeringLimit) && p.freeSteeringLimit < M_PI_2,
                 "freeSteeringLimit must be in (0, pi/2)");
         require(positive(p.goalHorizon) && positive(p.maxTimeToCollision) && positive(p.predictionStep),
@@ -106,12 +107,20 @@ namespace ompl_pushr
             switch (phase_)
             {
                 case LocalPhase::ToPreGoal:
-                    goal_ = offsetAlongHeading(approach_, -parameters_.preGoalDistance);
+                {
+                    // A car at lateral offset e from the axis merges onto it along two opposite arcs of the
+                    // turning radius R within sqrt(4 R e - e^2) (2 R beyond e = 2 R): the pre-goal lies at
+                    // least that far behind, so that it stays reachable from the side.
+                    const double radius = physics_.car.wheelbase / std::tan(parameters_.freeSteeringLimit);
+                    const double e = std::min(std::fabs(lateral), 2.0 * radius);
+                    const double merge = std::sqrt(std::max(0.0, 4.0 * radius * e - e * e));
+                    goal_ = offsetAlongHeading(approach_, -std::max(parameters_.preGoalDistance, merge));
                     if (onBumper <= parameters_.contactTolerance)
                         phase_ = LocalPhase::Push;
                     else if (distanceXY(pose, goal_) <= parameters_.waypointTolerance || onAxis)
                         phase_ = LocalPhase::ToBlock;
                     break;
+                }
                 case LocalPhase::ToBlock:
                     // Slightly beyond the contact pose, so that the car closes the gap to the block.
                     goal_ =
@@ -166,44 +175,105 @@ namespace ompl_pushr
         return control;
     }
 
+    std::vector<CarControl> LocalController::sampleControls(double limit, bool forward, bool reverse) const
+    {
+        const LocalControllerParameters &p = parameters_;
+        std::vector<double> speeds;
+        if (forward)
+            for (double fraction : p.speedFractions)
+                speeds.push_back(fraction * p.speed);
+        if (reverse && p.reverseFraction > 0.0)
+            speeds.push_back(-p.reverseFraction * p.speed);
+        const unsigned samples = p.steeringSamples;
+        std::vector<CarControl> controls;
+        for (double speed : speeds)
+            for (unsigned k = 0; k < samples; ++k)
+                controls.push_back({speed, samples == 1 ? 0.0
+                                                        : -limit + 2.0 * limit * static_cast<double>(k) /
+                                                                       static_cast<double>(samples - 1)});
+        return controls;
+    }
+
+    CarControl LocalController::bestControl(const Simulator &world, const Pose2 &pose, double limit,
+                                            const std::vector<OtherRobotState> &others, double collisionWeight) const
+    {
+        CarControl best;
+        double bestCost = score(world, pose, best, others, collisionWeight, INFINITY);
+        for (const CarControl &control : sampleControls(limit, true, true))
+        {
+            const double penalty = control.speed < 0.0 ? parameters_.reverseWeight : 0.0;
+            const double value = score(world, pose, control, others, collisionWeight, bestCost - penalty) + penalty;
+            if (value < bestCost)
+            {
+                bestCost = value;
+                best = control;
+            }
+        }
+        return best;
+    }
+
     CarControl LocalController::chooseControl(const Simulator &world, std::size_t robot,
                                               const std::vector<OtherRobotState> &others)
     {
+        const LocalControllerParameters &p = parameters_;
         const Pose2 &pose = world.carPose(robot);
+        const LocalPhase before = phase_;
         updatePhase(world, pose);
+        if (phase_ != before)
+            recoveryEnd_ = -1.0;
         if (phase_ == LocalPhase::Done)
             return {};
         if (phase_ == LocalPhase::Release)
-            return {-0.5 * parameters_.speed, 0.0};
+            return {-0.5 * p.speed, 0.0};
 
-        const double limit = phase_ == LocalPhase::ToPreGoal ? parameters_.freeSteeringLimit : pushSteering_;
-        const double collisionWeight =
-            parameters_.collisionWeight * (1.0 + parameters_.yieldFactor * static_cast<double>(robot));
-        CarControl best;
-        double bestCost = score(world, pose, best, others, collisionWeight, INFINITY);
-        const unsigned samples = parameters_.steeringSamples;
-        std::vector<double> speeds;
-        for (double fraction : parameters_.speedFractions)
-            speeds.push_back(fraction * parameters_.speed);
-        if (parameters_.reverseFraction > 0.0)
-            speeds.push_back(-parameters_.reverseFraction * parameters_.speed);
-        for (double speed : speeds)
-            for (unsigned k = 0; k < samples; ++k)
+        const double limit = phase_ == LocalPhase::ToPreGoal ? p.freeSteeringLimit : pushSteering_;
+        const double collisionWeight = p.collisionWeight * (1.0 + p.yieldFactor * static_cast<double>(robot));
+        const double now = world.time();
+        const double radius = physics_.car.wheelbase / std::tan(limit);
+        const double margin = p.waypointTolerance;
+        if (recoveryEnd_ <= now)
+        {
+            const CarControl best = bestControl(world, pose, limit, others, collisionWeight);
+            if (best.speed != 0.0 || phase_ == LocalPhase::Push || p.recoveryTime <= 0.0 ||
+                turningClearance(pose, radius) >= margin)
+                return best;
+            // Standing still wins with the waypoint inside the turning circle, where no forward arc reaches it
+            // and straight-line progress stays put for good. If standing still wins without the other robots
+            // too, the robot waits for nothing: back out.
+            if (bestControl(world, pose, limit, {}, collisionWeight).speed != 0.0)
+                return best;
+            recoveryEnd_ = now + p.recoveryTime;
+        }
+        // Backing out: the free reverse arc that brings the waypoint furthest out of the turning circle, until
+        // it is out by the waypoint tolerance.
+        if (turningClearance(pose, radius) < margin)
+        {
+            CarControl reverse;
+            double clearance = -INFINITY;
+            for (const CarControl &control : sampleControls(limit, false, true))
             {
-                const double steering =
-                    samples == 1 ? 0.0
-                                 : -limit + 2.0 * limit * static_cast<double>(k) / static_cast<double>(samples - 1);
-                const CarControl control{speed, steering};
-                const double cost = score(world, pose, control, others, collisionWeight,
-                                          bestCost - (speed < 0.0 ? parameters_.reverseWeight : 0.0)) +
-                                    (speed < 0.0 ? parameters_.reverseWeight : 0.0);
-                if (cost < bestCost)
+                if (timeToCollision(world, pose, control, others) <= p.goalHorizon)
+                    continue;
+                const double value =
+                    turningClearance(holdControl(pose, control, p.goalHorizon, physics_.car.wheelbase), radius);
+                if (value > clearance)
                 {
-                    bestCost = cost;
-                    best = control;
+                    clearance = value;
+                    reverse = control;
                 }
             }
-        return best;
+            if (clearance > -INFINITY)
+                return reverse;
+        }
+        recoveryEnd_ = -1.0;
+        return bestControl(world, pose, limit, others, collisionWeight);
+    }
+
+    double LocalController::turningClearance(const Pose2 &pose, double radius) const
+    {
+        const Pose2 inCar = relativePose(pose, goal_);
+        const double side = inCar.y >= 0.0 ? radius : -radius;
+        return std::hypot(inCar.x, inCar.y - side) - radius;
     }
 
     double LocalController::score(const Simulator &world, const Pose2 &pose, const CarControl &control,
