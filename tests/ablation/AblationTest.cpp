@@ -145,6 +145,33 @@ TEST(PlanAndTrackAlgorithm, EveryAlgorithmHasTheSameTimeBudgetPerRound)
     EXPECT_DOUBLE_EQ(registry.find("lc")->prepare(s, context).runner->getOptions().timeLimit, 50.0);
 }
 
+TEST(AblationStudy, ATrialThatRunsOutOfTimeFailsEvenWithTheBlocksDelivered)
+{
+    // PuSHR on S2.a delivers its last block about half a second before its plan ends; a budget between
+    // the two leaves a car driving when the time is up. The simulator calls the trial a success with a
+    // timeout; the study counts it as failed, as the protocol says.
+    const Scenario s = scenario("ex1");
+    AblationOptions options;
+    options.trials = 1;
+    options.perturbRadius = 0.0;
+    options.context.plans = std::make_shared<PlanCache>();
+    const AblationAlgorithmPtr pushr = AlgorithmRegistry::standard().find("pushr");
+    const AblationRun relaxed = runAblation({s}, {pushr}, options);
+    ASSERT_EQ(relaxed.trials.size(), 1u);
+    ASSERT_TRUE(relaxed.trials[0].success) << relaxed.trials[0].message;
+    const double lastBlock = relaxed.trials[0].makespan;
+    const double planEnd = relaxed.prepared.at({s.name, "pushr"}).plan->makespan;
+    ASSERT_LT(lastBlock + 0.2, planEnd);
+
+    options.context.timePerRound = 0.5 * (lastBlock + planEnd);
+    const AblationRun hurried = runAblation({s}, {pushr}, options);
+    const AblationTrial &trial = hurried.trials.at(0);
+    EXPECT_TRUE(trial.timeout);
+    EXPECT_FALSE(trial.success);
+    EXPECT_LE(trial.worstBlockError, kBlockGoalTolerance);  // the blocks were in place
+    EXPECT_EQ(summarizeAblation(hurried.trials, {s.name}, {"pushr"}).front().summary.successes, 0u);
+}
+
 TEST(LocalControlAlgorithm, TaLcDeliversATwoRobotScenarioWithoutAPlan)
 {
     const Scenario s = scenario("ex1");

@@ -69,7 +69,9 @@ namespace ompl_pushr
                     perturbStarts(starts, options.perturbRadius, 0.0,
                                   ablationPerturbationSeed(options.seed, trial.scenario, trial.trial));
                 const TrialMetrics metrics = prepared.runner->run(perturbed, trial.seed);
-                trial.success = metrics.success;
+                // The study's rule: a trial that runs out of its time budget fails, even with every block
+                // delivered (a car was still driving its plan when the time was up).
+                trial.success = metrics.success && !metrics.timeout;
                 trial.collision = metrics.collision;
                 trial.timeout = metrics.timeout;
                 trial.makespan = metrics.makespan;
