@@ -11,6 +11,7 @@
 #include "MultiRobotTestProblems.h"
 #include "ompl_pushr/multirobot/CLCBSSearch.h"
 #include "ompl_pushr/multirobot/PrioritizedSearch.h"
+#include "support/DubinsAbortPairs.h"
 
 using namespace ompl_pushr;
 
@@ -205,12 +206,7 @@ TEST_F(CLCBSSearchTest, ForwardOnlyRobotMatchesExhaustiveSearch)
 // analytic shot meet such a pair at the start must plan the nearly straight path, not abort.
 TEST_F(CLCBSSearchTest, ForwardOnlyShotOnANearlyStraightPairDoesNotAbort)
 {
-    const Pose2 pairs[][2] = {{{1.0718138484720618, -0.069241188516374619, -0.72918962551151589},
-                               {64.238319261744039, -56.505962568392185, -0.7291791278221601}},
-                              {{-2.6790603245550049, 0.45700973314867444, 2.36623728295723},
-                               {-5.9707822714480923, 3.6832739287518712, 2.3662276209006246}},
-                              {{1.1764870198688226, -2.0303829727566356, -1.0543247408555638},
-                               {8.195862954888689, -14.39092255730672, -1.0543662423521309}}};
+    const auto &pairs = ompl_pushr::test::dubinsAbortPairs();
     for (const auto &pair : pairs)
     {
         MultiRobotProblem problem = tinyProblem(false, {});

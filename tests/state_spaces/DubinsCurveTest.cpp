@@ -9,6 +9,7 @@
 
 #include "ompl_pushr/state_spaces/DubinsCurve.h"
 #include "ompl_pushr/state_spaces/PushReedsSheppStateSpace.h"
+#include "support/DubinsAbortPairs.h"
 
 namespace ob = ompl::base;
 using ompl_pushr::DubinsCurve;
@@ -143,15 +144,8 @@ TEST(DubinsCurve, EndsAtTheGoalOnNearDegeneratePairs)
 
 TEST(DubinsCurve, PairsOnWhichOmplAbortsGiveTheStraightAhead)
 {
-    // Found by a random search (benchmarks/dubins_robustness): OMPL 1.5.2 aborts on each, in dubinsLSL's
-    // "fabs(p * sin(alpha + t) + ca - cb) < 2 * DUBINS_EPS": the left turn snapped from 2 pi - 3e-7 to 0
-    // moves the end of the ~5-80 radii straight sideways by more than 2e-6 radii.
-    const Pose2 pairs[][2] = {{{1.0718138484720618, -0.069241188516374619, -0.72918962551151589},
-                               {64.238319261744039, -56.505962568392185, -0.7291791278221601}},
-                              {{-2.6790603245550049, 0.45700973314867444, 2.36623728295723},
-                               {-5.9707822714480923, 3.6832739287518712, 2.3662276209006246}},
-                              {{1.1764870198688226, -2.0303829727566356, -1.0543247408555638},
-                               {8.195862954888689, -14.39092255730672, -1.0543662423521309}}};
+    // OMPL 1.5.2 aborts on each (tests/support/DubinsAbortPairs.h says where and why).
+    const auto &pairs = ompl_pushr::test::dubinsAbortPairs();
     auto space = std::make_shared<ompl_pushr::PushReedsSheppStateSpace>(
         ompl_pushr::PushReedsSheppStateSpace::Parameters{}, ompl_pushr::PushReedsSheppStateSpace::Mode::Pushing);
     ob::ScopedState<> a(space), b(space);
