@@ -15,7 +15,8 @@ namespace ompl_pushr::ecbsta
           tasks_(tasks),
           startCells_(std::move(startCells)),
           goalWaitsFree_(goalWaitsFree),
-          ptc_(ptc)
+          ptc_(ptc),
+          nobody_(distances.grid().cellCount(), PlanSet{}, 0, tasks)
     {
     }
 
@@ -38,14 +39,12 @@ namespace ompl_pushr::ecbsta
                                                       long costLimit)
     {
         static const Constraints kNone;
-        // The obstacles keep the robot clear of everyone, so there are no conflicts left to count.
-        const ReservationTable nobody(distances_.grid().cellCount(), PlanSet{}, robot, tasks_);
         LowLevelRequest request;
         request.distances = &distances_;
         request.start = startCells_[robot];
         request.task = task >= 0 ? &tasks_[static_cast<std::size_t>(task)] : nullptr;
         request.constraints = &kNone;
-        request.others = &nobody;
+        request.others = &nobody_;
         request.obstacles = &obstacles;
         request.suboptimality = 1.0;
         request.goalWaitsFree = goalWaitsFree_;

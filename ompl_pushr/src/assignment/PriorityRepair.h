@@ -70,6 +70,8 @@ namespace ompl_pushr::ecbsta
         std::vector<int> startCells_;
         bool goalWaitsFree_;
         const ompl::base::PlannerTerminationCondition &ptc_;
+        /** No soft conflicts to count: the obstacles keep a replanned robot clear of everyone. */
+        const ReservationTable nobody_;
         bool aborted_{false};
         std::size_t expansions_{0};
         std::size_t neighbourhoodsDrawn_{0};
